@@ -1,0 +1,11 @@
+# libvtanalysis: numbers from series (spectra, relaxation times, D(tau), Q, sweep summaries).
+file(GLOB VT_AN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+if(VT_AN_SOURCES)
+  add_library(vtanalysis STATIC ${VT_AN_SOURCES})
+  target_include_directories(vtanalysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  set(_vis PUBLIC)
+else()
+  add_library(vtanalysis INTERFACE)
+  set(_vis INTERFACE)
+endif()
+target_link_libraries(vtanalysis ${_vis} vtsim PkgConfig::FFTW GSL::gsl PkgConfig::JANSSON m)

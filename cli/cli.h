@@ -1,0 +1,67 @@
+/* Shared pieces of the vtube command line: the subcommand entry points, strict value parsing,
+ * error reporting with git-style exit codes, and the terminal progress line. */
+#ifndef VT_CLI_H
+#define VT_CLI_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "vt_err.h"
+
+/* Exit codes: 0 success, 1 failure at run time, 2 bad usage. */
+enum { VT_EXIT_OK = 0, VT_EXIT_FAIL = 1, VT_EXIT_USAGE = 2 };
+
+/* Subcommands: argv[0] is the subcommand name. Each returns an exit code. */
+int vt_cmd_run(int argc, char **argv);
+int vt_cmd_analyze(int argc, char **argv);
+int vt_cmd_render(int argc, char **argv);
+int vt_cmd_movie(int argc, char **argv);
+int vt_cmd_sweep(int argc, char **argv);
+int vt_cmd_figure(int argc, char **argv);
+int vt_cmd_imgdiff(int argc, char **argv);
+int vt_cmd_validate(int argc, char **argv);
+int vt_cmd_export(int argc, char **argv);
+
+/* Print "vtube CMD: <message>" and the usage text to stderr; returns VT_EXIT_USAGE. */
+int vt_cli_usage_error(const char *cmd, const char *usage, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* Print "vtube: error: <err->msg>" to stderr; returns VT_EXIT_FAIL. */
+int vt_cli_fail(const vt_err *err);
+/* Print "vtube: error: <message>"; returns VT_EXIT_FAIL. */
+int vt_cli_failf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* vt_warn_fn that prints "vtube: warning: <message>" to stderr. */
+void vt_cli_warn(void *user, const char *message);
+/* An error record whose warnings go to stderr. */
+void vt_cli_err_init(vt_err *err);
+
+/* Strict parsers: the whole text must be a finite number within [lo, hi]. On failure they print
+ * the option, the value and the reason with the usage, and return VT_EXIT_USAGE; 0 on success. */
+int vt_cli_double(const char *cmd, const char *usage, const char *opt, const char *text, double lo,
+                  double hi, double *out);
+int vt_cli_int(const char *cmd, const char *usage, const char *opt, const char *text, long lo,
+               long hi, int *out);
+int vt_cli_u64(const char *cmd, const char *usage, const char *opt, const char *text,
+               uint64_t *out);
+
+/* Flush stdout and report a failed write (e.g. a full disk or closed pipe); returns the exit code
+ * to use: code when stdout is fine, VT_EXIT_FAIL otherwise. */
+int vt_cli_finish(int code);
+
+/* Make dir for output: create it, or accept it when empty, or when force is set. Prints the
+ * reason and returns VT_EXIT_FAIL on failure, 0 on success. */
+int vt_cli_prepare_outdir(const char *dir, int force);
+
+/* Progress on stderr, only when stderr is a terminal: "label  37%  1234 unit/s  ETA 0:12". */
+typedef struct vt_cli_progress {
+    int enabled;        /* stderr is a terminal */
+    double t_start;     /* monotonic seconds at start */
+    double t_last;      /* last redraw */
+    const char *unit;   /* what the rate counts, e.g. "cycles" */
+} vt_cli_progress;
+
+void vt_cli_progress_init(vt_cli_progress *p, const char *unit);
+void vt_cli_progress_update(vt_cli_progress *p, const char *label, double done, double total);
+void vt_cli_progress_done(vt_cli_progress *p);
+double vt_cli_now(void); /* monotonic seconds */
+
+#endif

@@ -1,0 +1,9 @@
+/* Placeholder until the subcommand lands: it says so and fails. */
+#include "cli.h"
+
+int vt_cmd_run(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    return vt_cli_failf("'vtube run' is not implemented yet");
+}

@@ -1,0 +1,56 @@
+/* vtube: one binary, git-style subcommands. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+struct vt_cli_command {
+    const char *name;
+    int (*fn)(int argc, char **argv);
+    const char *summary;
+};
+
+static const struct vt_cli_command commands[] = {
+    {"run", vt_cmd_run, "simulate a vibrated pile and write run.json, series.csv, frames.vtf"},
+    {"analyze", vt_cmd_analyze, "spectra, relaxation times, D(tau), Q of a run"},
+    {"render", vt_cmd_render, "draw the frames of a run into PNG files"},
+    {"movie", vt_cmd_movie, "encode the frames of a run into an H.264 MP4 movie"},
+    {"sweep", vt_cmd_sweep, "run and analyse a grid of depths, accelerations, frequencies, seeds"},
+    {"figure", vt_cmd_figure, "draw the paper's figures (and more) from a sweep"},
+    {"imgdiff", vt_cmd_imgdiff, "compare two PNG images pixel by pixel"},
+    {"validate", vt_cmd_validate, "check the engine against analytic results"},
+    {"export", vt_cmd_export, "convert a run's frames to extended XYZ (OVITO, VMD, ASE)"},
+};
+
+static void usage(FILE *out)
+{
+    fprintf(out, "usage: vtube <command> [options]\n\n"
+                 "Simulate, film and analyse a vibrated granular pile (J. Lee, Subharmonic\n"
+                 "Motion of Particles in a Vibrating Tube, 1998).\n\ncommands:\n");
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(out, "  %-9s %s\n", commands[i].name, commands[i].summary);
+    fprintf(out, "\n'vtube <command> --help' describes a command. 'vtube --version' prints the "
+                 "version.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return VT_EXIT_USAGE;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+        usage(stdout);
+        return vt_cli_finish(VT_EXIT_OK);
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("vtube %s\n", VT_VERSION);
+        return vt_cli_finish(VT_EXIT_OK);
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(argv[1], commands[i].name))
+            return vt_cli_finish(commands[i].fn(argc - 1, argv + 1));
+    fprintf(stderr, "vtube: '%s' is not a vtube command\n\n", argv[1]);
+    usage(stderr);
+    return VT_EXIT_USAGE;
+}

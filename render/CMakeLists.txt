@@ -1,0 +1,11 @@
+# libvtrender: pixels (frame scenes, PNG, movie encoder, plotting toolkit).
+file(GLOB VT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+if(VT_RENDER_SOURCES)
+  add_library(vtrender STATIC ${VT_RENDER_SOURCES})
+  target_include_directories(vtrender PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  set(_vis PUBLIC)
+else()
+  add_library(vtrender INTERFACE)
+  set(_vis INTERFACE)
+endif()
+target_link_libraries(vtrender ${_vis} vtsim PkgConfig::CAIRO PkgConfig::LIBAV Threads::Threads m)

@@ -1,0 +1,123 @@
+/* The vtube engine: a 2D discrete-element simulation of inelastic disks between two plates that
+ * oscillate vertically (J. Lee 1998). All lengths in cm, times in s, masses in g (CGS). */
+#ifndef VT_SIM_H
+#define VT_SIM_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vt_err.h"
+
+typedef enum vt_sim_shear {
+    VT_SIM_SHEAR_LITERAL = 0,  /* paper eq. (2): spring on the total shear displacement, force capped */
+    VT_SIM_SHEAR_TRUNCATE = 1  /* Coulomb-truncated spring: δs is clipped to μ|Fn|/ks while sliding */
+} vt_sim_shear;
+
+/* Every parameter of a run. vt_sim_params_default() gives the paper's values. */
+typedef struct vt_sim_params {
+    int H;                  /* layers; N = round(H width / (2 radius_mean)); 0 when n_particles is set (12) */
+    int n_particles;        /* number of disks instead of H (0 = use H) */
+    double freq;            /* drive frequency f, Hz (10) */
+    double gamma;           /* Γ = A (2πf)²/g (2) */
+    int cycles;             /* measured drive cycles (200) */
+    int transient;          /* discarded drive cycles before measuring (20) */
+    uint64_t seed;          /* RNG seed (1) */
+    double dt;              /* requested time step, s (1e-4); see vt_sim_effective_dt() */
+    double width;           /* periodic width, cm (1) */
+    double kn;              /* normal spring constant k_n, dyn/cm (5e4) */
+    double ks;              /* tangential spring constant k_s, dyn/cm (5e4) */
+    double damping;         /* normal damping γ, 1/s (1e3); overridden by restitution */
+    double mu;              /* Coulomb friction coefficient μ (0.2) */
+    double radius_mean;     /* mean radius, cm (0.1) */
+    double radius_sd;       /* radius standard deviation, cm (0.02) */
+    double radius_min;      /* truncation: radii outside [min, max] are redrawn (mean - 2.5 sd) */
+    double radius_max;      /* (mean + 2.5 sd); negative = derive from mean and sd */
+    double density;         /* areal density ρ, g/cm² (5) */
+    double restitution;     /* if > 0: choose γ so that e_pp at radius_mean equals this (-1 = off) */
+    vt_sim_shear shear;     /* shear law (literal) */
+    int samples_per_cycle;  /* rows of series.csv per drive cycle (100) */
+    int frames_per_cycle;   /* frames.vtf snapshots per cycle (0 = no frames) */
+    int frames_all;         /* 1: also record frames during the transient (0) */
+    double gravity;         /* g, cm/s² (981) */
+    double box_height;      /* top plate above the bottom plate, cm (1e4) */
+    double settle_time_max; /* longest settling before the drive starts, s (5) */
+    double settle_speed;    /* settling ends when every disk is slower than this, cm/s (0.05) */
+} vt_sim_params;
+
+void vt_sim_params_default(vt_sim_params *p);
+
+/* Check ranges and consistency; on failure err names the option (as spelled on the command line)
+ * and the reason. Needs the radii to check the time step, so it is done in vt_sim_create too. */
+vt_status vt_sim_params_check(const vt_sim_params *p, vt_err *err);
+
+/* Derived quantities. */
+double vt_sim_amplitude(const vt_sim_params *p);        /* A = Γ g / (2πf)² */
+int vt_sim_particle_count(const vt_sim_params *p);      /* N */
+double vt_sim_damping(const vt_sim_params *p);          /* γ actually used (restitution applied) */
+/* The step actually used: the largest step <= dt that puts a whole number of steps in each sample
+ * interval, so that series.csv is sampled exactly at k T / samples_per_cycle. */
+double vt_sim_effective_dt(const vt_sim_params *p, long *steps_per_sample);
+
+/* Analytic restitution and contact time of the linear damped contact (paper eq. 1):
+ * e = exp(-γ t_c / 2), t_c = π / sqrt(k/m_e - γ²/4). Returns 0 with *tc = INFINITY when the
+ * contact is overdamped. Radius ai or aj = 0 means a wall (m_e = m_i). */
+double vt_sim_restitution_pair(double kn, double gamma, double density, double ai, double aj,
+                               double *tc);
+/* γ such that two disks of radius a have restitution e. */
+double vt_sim_damping_for_restitution(double kn, double density, double a, double e);
+
+/* ---- the engine state ---- */
+
+typedef struct vt_sim vt_sim;
+
+/* Draw radii from the seed, place the disks in a column without overlap (plate at rest). */
+vt_status vt_sim_create(vt_sim **s, const vt_sim_params *p, vt_err *err);
+/* n disks with the given radii, all at rest at x = y = 0: place them with vt_sim_set_disk().
+ * Used by validation and tests. */
+vt_status vt_sim_create_with_radii(vt_sim **s, const vt_sim_params *p, int n, const double *radius,
+                                   vt_err *err);
+void vt_sim_free(vt_sim *s);
+
+void vt_sim_set_disk(vt_sim *s, int i, double x, double y, double vx, double vy, double omega);
+/* Plate motion: 0 = plate at rest (settling), 1 = oscillating with time since the drive started. */
+void vt_sim_set_drive(vt_sim *s, int on);
+/* Remove the plates (free-space experiments such as a pair collision). */
+void vt_sim_set_walls(vt_sim *s, int on);
+
+/* Advance one step. Fails with VT_EPHYSICS naming the disk if one leaves the box. */
+vt_status vt_sim_step(vt_sim *s, vt_err *err);
+/* Let the pile settle with the plate at rest: returns the settling time used via *t_settle. */
+vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err);
+
+typedef struct vt_sim_view {
+    int n;
+    const double *x, *y, *vx, *vy, *theta, *omega, *radius, *mass;
+    double t;          /* time since the drive started (0 before), s */
+    long step;         /* steps since the drive started */
+    double plate_y;    /* bottom plate position, cm */
+    double plate_v;    /* bottom plate velocity, cm/s */
+    double dt;         /* step used, s */
+    int contacts;      /* disk-disk plus disk-plate contacts with positive overlap */
+} vt_sim_view;
+
+void vt_sim_get_view(const vt_sim *s, vt_sim_view *v);
+
+/* Centre-of-mass height Y (particle average, as the paper), dispersion R, kinetic energy. */
+void vt_sim_observables(const vt_sim *s, double *Y, double *R, double *kinetic);
+
+/* ---- a whole run into a directory ---- */
+
+typedef struct vt_sim_run_hooks {
+    /* called about every 1% of the work: phase is "settle", "transient" or "measure" */
+    void (*progress)(void *user, const char *phase, double done, double total);
+    void *user;
+    const volatile int *cancel; /* when non-NULL and set, the run stops with VT_ECANCEL */
+} vt_sim_run_hooks;
+
+/* Run the paper's protocol and write dir/run.json, dir/series.csv and (when frames_per_cycle > 0)
+ * dir/frames.vtf. dir must exist. Files are written under temporary names and renamed at the end,
+ * run.json last, so a directory with run.json holds a complete run. hooks may be NULL. */
+vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_sim_run_hooks *hooks,
+                            vt_err *err);
+
+#endif
