@@ -56,6 +56,8 @@ void vt_sim_frame_release(vt_sim_frame *f);
 
 /* Size in bytes of one frame on disk. */
 size_t vt_sim_frames_frame_bytes(uint32_t n);
+/* Size in bytes of the file header for n disks (frame k starts at header + k * frame bytes). */
+size_t vt_sim_frames_header_bytes(uint32_t n);
 
 typedef struct vt_sim_frames_writer vt_sim_frames_writer;
 
@@ -74,6 +76,8 @@ vt_status vt_sim_frames_reader_open(vt_sim_frames_reader **r, const char *path, 
 const vt_sim_frames_header *vt_sim_frames_reader_header(const vt_sim_frames_reader *r);
 size_t vt_sim_frames_reader_count(const vt_sim_frames_reader *r);
 int vt_sim_frames_reader_truncated(const vt_sim_frames_reader *r);
+/* The path the reader was opened with (for messages). */
+const char *vt_sim_frames_reader_path(const vt_sim_frames_reader *r);
 /* Read frame k into f (allocated for n disks); checks tag and checksum and names the file and
  * offset on failure. Safe to call from several threads on one reader (uses pread). */
 vt_status vt_sim_frames_reader_get(const vt_sim_frames_reader *r, size_t k, vt_sim_frame *f,
