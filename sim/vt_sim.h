@@ -65,6 +65,8 @@ double vt_sim_restitution_pair(double kn, double gamma, double density, double a
                                double *tc);
 /* γ such that two disks of radius a have restitution e. */
 double vt_sim_damping_for_restitution(double kn, double density, double a, double e);
+/* Truncation bounds of the radius distribution (mean ± 2.5 sd unless set). */
+void vt_sim_radius_bounds(const vt_sim_params *p, double *lo, double *hi);
 
 /* ---- the engine state ---- */
 

@@ -1,0 +1,479 @@
+/* The engine: state, time stepping and forces.
+ *
+ * Integrator: velocity Verlet whose kicks are the step averages of the contact forces, with two
+ * corrections that the strongly damped contacts of the paper need at dt = 1e-4:
+ *  1. The dashpot uses the end-of-step velocity: predicted from the forces at the start of the
+ *     step, with the contact's own contribution taken implicitly (exact trapezoidal rule for an
+ *     isolated pair or a disk on a plate). Half-step velocities give e_pp 19% and e_pw 60% low.
+ *  2. A contact that begins or ends inside a step contributes only for the part of the step in
+ *     which its overlap is positive (overlap interpolated linearly, force trapezoid over that part),
+ *     instead of a half-step either way: at contact edges the damping force jumps by γ m_e v, an
+ *     error of up to γ dt / 2 = 5% of the velocity otherwise.
+ * The first half-kick of each step uses the true forces of the current state (fx, fy, tq); the
+ * second uses the step averages (gx, gy, gt), which equal the true end-of-step forces except for
+ * contacts that began or ended during the step. */
+#include "vt_engine.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vt_contact.h"
+
+static void *xcalloc(size_t n, size_t size, int *fail)
+{
+    void *p = calloc(n ? n : 1, size);
+    if (!p)
+        *fail = 1;
+    return p;
+}
+
+void vt_sim_free(vt_sim *s)
+{
+    if (!s)
+        return;
+    double **arrays[] = {&s->x,  &s->y,  &s->vx, &s->vy, &s->w,  &s->th,    &s->fx,
+                         &s->fy, &s->tq, &s->gx, &s->gy, &s->gt, &s->px,    &s->py,
+                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb};
+    for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
+        free(*arrays[k]);
+    free(s->wall_lo);
+    free(s->wall_hi);
+    free(s->nb_start);
+    free(s->nb_start_old);
+    free(s->nb);
+    free(s->nb_old);
+    free(s->cell_head);
+    free(s->cell_next);
+    free(s->tmp_i);
+    free(s->tmp_j);
+    free(s);
+}
+
+static double shortest_contact_time(const vt_sim *s, const char **what)
+{
+    /* The two smallest disks collide fastest; a lone disk on a plate is slower (m_e = m). */
+    double a1 = INFINITY, a2 = INFINITY;
+    for (int i = 0; i < s->n; i++) {
+        if (s->a[i] < a1) {
+            a2 = a1;
+            a1 = s->a[i];
+        } else if (s->a[i] < a2)
+            a2 = s->a[i];
+    }
+    double tc_pair = INFINITY, tc_wall = INFINITY;
+    if (s->n >= 2)
+        vt_sim_restitution_pair(s->kn, s->damp, s->p.density, a1, a2, &tc_pair);
+    vt_sim_restitution_pair(s->kn, s->damp, s->p.density, a1, 0.0, &tc_wall);
+    if (tc_pair <= tc_wall) {
+        *what = "disk-disk";
+        return tc_pair;
+    }
+    *what = "disk-plate";
+    return tc_wall;
+}
+
+vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
+                                   const double *radius, vt_err *err)
+{
+    *out = NULL;
+    vt_status st = vt_sim_params_check(p, err);
+    if (st != VT_OK)
+        return st;
+    if (n < 1)
+        return vt_err_set(err, VT_EINVAL, "--particles: need at least one disk (got %d)", n);
+    vt_sim *s = calloc(1, sizeof *s);
+    if (!s)
+        return vt_err_set(err, VT_ENOMEM, "out of memory for the engine state");
+    s->p = *p;
+    s->n = n;
+    int fail = 0;
+    size_t un = (size_t)n;
+    double **arrays[] = {&s->x,  &s->y,  &s->vx, &s->vy, &s->w,  &s->th,    &s->fx,
+                         &s->fy, &s->tq, &s->gx, &s->gy, &s->gt, &s->px,    &s->py,
+                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb};
+    for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
+        *arrays[k] = xcalloc(un, sizeof(double), &fail);
+    s->wall_lo = xcalloc(un, sizeof(vt_sim_pair), &fail);
+    s->wall_hi = xcalloc(un, sizeof(vt_sim_pair), &fail);
+    s->nb_start = xcalloc(un + 1, sizeof(int), &fail);
+    s->nb_start_old = xcalloc(un + 1, sizeof(int), &fail);
+    if (fail) {
+        vt_sim_free(s);
+        return vt_err_set(err, VT_ENOMEM, "out of memory for %d disks", n);
+    }
+    s->a_max = 0;
+    for (int i = 0; i < n; i++) {
+        if (!(radius[i] > 0) || !isfinite(radius[i])) {
+            vt_sim_free(s);
+            return vt_err_set(err, VT_EINVAL, "disk %d has an invalid radius %g", i, radius[i]);
+        }
+        s->a[i] = radius[i];
+        s->m[i] = p->density * M_PI * radius[i] * radius[i];
+        s->inv_m[i] = 1.0 / s->m[i];
+        s->inv_i[i] = 2.0 / (s->m[i] * radius[i] * radius[i]); /* I = m a² / 2 */
+        if (radius[i] > s->a_max)
+            s->a_max = radius[i];
+    }
+    if (p->width <= 4.0 * s->a_max * 1.05) {
+        vt_sim_free(s);
+        return vt_err_set(err, VT_EINVAL,
+                          "--width: %g is too narrow for the largest disk (radius %g)", p->width,
+                          s->a_max);
+    }
+    s->dt = vt_sim_effective_dt(p, NULL);
+    s->damp = vt_sim_damping(p);
+    s->kn = p->kn;
+    s->ks = p->ks;
+    s->mu = p->mu;
+    s->g = p->gravity;
+    s->width = p->width;
+    s->A = vt_sim_amplitude(p);
+    s->omega = 2.0 * M_PI * p->freq;
+    s->box_h = p->box_height;
+    s->shear_truncate = p->shear == VT_SIM_SHEAR_TRUNCATE;
+    s->walls_on = 1;
+    /* Skin: a list radius a fraction of a radius beyond contact; rebuilt when a disk moved half of it. */
+    s->skin = 0.25 * s->a_max;
+    if (s->width <= 2.0 * (2.0 * s->a_max + s->skin))
+        s->skin = 0.5 * (0.5 * s->width - 2.0 * s->a_max);
+    const char *what;
+    double tc = shortest_contact_time(s, &what);
+    if (s->dt > 0.1 * tc) {
+        vt_sim_free(s);
+        return vt_err_set(err, VT_EINVAL,
+                          "--dt: %g s is above a tenth of the shortest contact time (%s contact of "
+                          "the smallest disks: t_c = %.4g s); use --dt %.2g or less",
+                          p->dt, what, tc, 0.1 * tc);
+    }
+    *out = s;
+    return VT_OK;
+}
+
+void vt_sim_set_disk(vt_sim *s, int i, double x, double y, double vx, double vy, double omega)
+{
+    x = fmod(x, s->width);
+    if (x < 0)
+        x += s->width;
+    s->x[i] = x;
+    s->y[i] = y;
+    s->vx[i] = vx;
+    s->vy[i] = vy;
+    s->w[i] = omega;
+    s->th[i] = 0;
+    s->wall_lo[i] = (vt_sim_pair){0};
+    s->wall_hi[i] = (vt_sim_pair){0};
+    s->forces_valid = 0;
+    s->nb_stale = 1;
+}
+
+void vt_sim_set_drive(vt_sim *s, int on)
+{
+    s->drive_on = on;
+    if (on) {
+        s->t = 0;
+        s->step = 0;
+    }
+    s->forces_valid = 0;
+}
+
+void vt_sim_set_walls(vt_sim *s, int on)
+{
+    s->walls_on = on;
+    s->forces_valid = 0;
+}
+
+static void plate_state(const vt_sim *s, double t, double *yp, double *vp)
+{
+    if (!s->drive_on) {
+        *yp = 0;
+        *vp = 0;
+        return;
+    }
+    *yp = s->A * sin(s->omega * t);
+    *vp = s->A * s->omega * cos(s->omega * t);
+}
+
+static inline double wrap_dx(double dx, double w)
+{
+    if (dx > 0.5 * w)
+        dx -= w;
+    else if (dx < -0.5 * w)
+        dx += w;
+    return dx;
+}
+
+/* Add the step-averaged and end-of-step contributions of one contact to disk i (and j >= 0). */
+static inline void apply(vt_sim *s, int i, int j, const vt_sim_contact_geom *g, double ai,
+                         double aj, double fn, double ft, double gn, double gt)
+{
+    double tx = -g->ny, ty = g->nx;
+    double fxv = fn * g->nx + ft * tx, fyv = fn * g->ny + ft * ty;
+    double gxv = gn * g->nx + gt * tx, gyv = gn * g->ny + gt * ty;
+    s->fx[i] += fxv;
+    s->fy[i] += fyv;
+    s->tq[i] -= ai * ft;
+    s->gx[i] += gxv;
+    s->gy[i] += gyv;
+    s->gt[i] -= ai * gt;
+    if (j >= 0) {
+        s->fx[j] -= fxv;
+        s->fy[j] -= fyv;
+        s->tq[j] -= aj * ft;
+        s->gx[j] -= gxv;
+        s->gy[j] -= gyv;
+        s->gt[j] -= aj * gt;
+    }
+}
+
+/* One contact (pair or plate) at the end of a step. g: geometry at t+dt with predicted velocities;
+ * vt_half: tangential velocity over the step; ov_prev: overlap at t (from the drift). */
+static inline void contact_update(vt_sim *s, vt_sim_pair *c, int i, int j,
+                                  const vt_sim_contact_geom *g, double ai, double aj,
+                                  double vt_half, double ov_prev)
+{
+    const double dt = s->dt, gam = s->damp, kn = s->kn, ks = s->ks, mu = s->mu;
+    const double h = 0.5 * dt * gam; /* the dashpot's implicit weight */
+    if (g->overlap > 0) {
+        double fn, gn, ft, gtv, ds;
+        if (c->active) {
+            /* End-of-step normal velocity with this contact's own force implicit:
+             * v = v_pred + (dt/2)(fn − fn_old)/m_e  ⇒  fn (1 + h) = k δ − γ m_e v_pred + h fn_old. */
+            fn = (vt_sim_contact_normal_elastic(kn, g->overlap) +
+                  vt_sim_contact_normal_damping(gam, g->me, g->vn) + h * c->fn) /
+                 (1.0 + h);
+            gn = fn;
+            ds = c->ds + vt_half * dt;
+            double lim = vt_sim_contact_coulomb_limit(mu, fn);
+            if (s->shear_truncate)
+                ds = vt_sim_contact_truncate_shear(ks, ds, lim);
+            ft = vt_sim_contact_tangential(ks, ds, lim);
+            gtv = ft;
+        } else {
+            /* Touched inside the step, a fraction sfr after its start: average over the
+             * touching part, [touch, t+dt], trapezoid from f(touch) = −γ m_e v to f(t+dt). */
+            double sfr = ov_prev < 0 ? -ov_prev / (g->overlap - ov_prev) : 0.0;
+            double q = 1.0 - sfr;
+            double fc = vt_sim_contact_normal_damping(gam, g->me, g->vn);
+            double fend = vt_sim_contact_normal_elastic(kn, g->overlap) +
+                          vt_sim_contact_normal_damping(gam, g->me, g->vn);
+            gn = q * (fc + fend) / (1.0 + q * h);
+            fn = fend - h * gn; /* dashpot at v_pred + (dt/2) gn / m_e */
+            ds = vt_half * q * dt;
+            double lim = vt_sim_contact_coulomb_limit(mu, fn);
+            if (s->shear_truncate)
+                ds = vt_sim_contact_truncate_shear(ks, ds, lim);
+            ft = vt_sim_contact_tangential(ks, ds, lim);
+            gtv = q * ft; /* trapezoid from F_s = 0 at the touch (δs = 0) */
+        }
+        apply(s, i, j, g, ai, aj, fn, ft, gn, gtv);
+        c->active = 1;
+        c->ds = ds;
+        c->fn = fn;
+        c->ft = ft;
+        c->vn = g->vn;
+        s->contacts++;
+    } else if (c->active) {
+        /* Separated inside the step, a fraction sfr after its start: the first half-kick gave
+         * (dt/2) fn_old; the whole step should give (dt/2) sfr (fn_old + f(separation)). */
+        double sfr = ov_prev > 0 ? ov_prev / (ov_prev - g->overlap) : 0.0;
+        double vc = c->vn + sfr * (g->vn - c->vn);
+        double fc = vt_sim_contact_normal_damping(gam, g->me, vc);
+        double dsc = c->ds + vt_half * sfr * dt;
+        double lim = vt_sim_contact_coulomb_limit(mu, fc);
+        if (s->shear_truncate)
+            dsc = vt_sim_contact_truncate_shear(ks, dsc, lim);
+        double ftc = vt_sim_contact_tangential(ks, dsc, lim);
+        double gn = sfr * (c->fn + fc) - c->fn;
+        double gtv = sfr * (c->ft + ftc) - c->ft;
+        apply(s, i, j, g, ai, aj, 0.0, 0.0, gn, gtv);
+        *c = (vt_sim_pair){.j = c->j};
+    }
+}
+
+/* Forces at the current positions; predicted velocities in px, py, pw. */
+static vt_status compute_forces(vt_sim *s, vt_err *err)
+{
+    const int n = s->n;
+    const double dt = s->dt, w = s->width;
+    if (vt_sim_neighbor_needs_rebuild(s)) {
+        vt_status st = vt_sim_neighbor_build(s, err);
+        if (st != VT_OK)
+            return st;
+    }
+    s->contacts = 0;
+    for (int i = 0; i < n; i++) {
+        s->fx[i] = s->gx[i] = 0;
+        s->fy[i] = s->gy[i] = -s->m[i] * s->g;
+        s->tq[i] = s->gt[i] = 0;
+    }
+    const double *x = s->x, *y = s->y, *a = s->a, *m = s->m;
+    for (int i = 0; i < n; i++) {
+        const double xi = x[i], yi = y[i], ai = a[i];
+        for (int k = s->nb_start[i]; k < s->nb_start[i + 1]; k++) {
+            vt_sim_pair *c = &s->nb[k];
+            const int j = c->j;
+            double dx = wrap_dx(xi - x[j], w), dy = yi - y[j];
+            double sum = ai + a[j];
+            if (dx * dx + dy * dy >= sum * sum && !c->active)
+                continue;
+            vt_sim_contact_geom g;
+            double me = m[i] * m[j] / (m[i] + m[j]);
+            vt_sim_contact_pair_geom(&g, dx, dy, ai, a[j], s->px[i] - s->px[j],
+                                     s->py[i] - s->py[j], s->pw[i], s->pw[j], me);
+            /* Over the step the disks moved with their half-step velocities. */
+            double hvx = s->vx[i] - s->vx[j], hvy = s->vy[i] - s->vy[j];
+            double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * s->w[i] + a[j] * s->w[j]);
+            double ov_prev = 0;
+            if (g.overlap > 0 ? !c->active : c->active) {
+                double ox = dx - dt * hvx, oy = dy - dt * hvy;
+                ov_prev = sum - sqrt(ox * ox + oy * oy);
+            }
+            contact_update(s, c, i, j, &g, ai, a[j], vt_half, ov_prev);
+        }
+    }
+    if (s->walls_on) {
+        double ylo, vlo;
+        plate_state(s, s->t, &ylo, &vlo);
+        double yhi = ylo + s->box_h;
+        for (int i = 0; i < n; i++) {
+            const double ai = a[i];
+            for (int side = 1; side >= -1; side -= 2) {
+                vt_sim_pair *c = side > 0 ? &s->wall_lo[i] : &s->wall_hi[i];
+                double yp = side > 0 ? ylo : yhi;
+                double gap = side * (y[i] - yp);
+                if (gap >= ai && !c->active)
+                    continue;
+                vt_sim_contact_geom g;
+                vt_sim_contact_wall_geom(&g, side, y[i], yp, ai, s->px[i], s->py[i], vlo,
+                                         s->pw[i], m[i]);
+                double vt_half = -side * s->vx[i] - ai * s->w[i];
+                double ov_prev = 0;
+                if (g.overlap > 0 ? !c->active : c->active) {
+                    /* Overlap at the start of the step: undo the disk's and the plate's drift. */
+                    double yp0, vp0;
+                    plate_state(s, s->t - dt, &yp0, &vp0);
+                    if (side < 0)
+                        yp0 += s->box_h;
+                    ov_prev = ai - side * ((y[i] - dt * s->vy[i]) - yp0);
+                }
+                contact_update(s, c, i, -1, &g, ai, 0.0, vt_half, ov_prev);
+            }
+        }
+    }
+    return VT_OK;
+}
+
+/* Forces of a state that was set by hand: no history, so plain end-of-step forces. */
+static vt_status initial_forces(vt_sim *s, vt_err *err)
+{
+    for (int i = 0; i < s->n; i++) {
+        s->px[i] = s->vx[i];
+        s->py[i] = s->vy[i];
+        s->pw[i] = s->w[i];
+    }
+    /* With no contact active, contacts found now count as starting at the step's end. */
+    vt_status st = compute_forces(s, err);
+    if (st == VT_OK)
+        s->forces_valid = 1;
+    return st;
+}
+
+static vt_status check_escape(const vt_sim *s, vt_err *err)
+{
+    double ylo, vlo;
+    plate_state(s, s->t, &ylo, &vlo);
+    for (int i = 0; i < s->n; i++) {
+        double y = s->y[i];
+        if (!isfinite(y) || !isfinite(s->x[i]) || !isfinite(s->vy[i]))
+            return vt_err_set(err, VT_EPHYSICS, "disk %d has a non-finite state at t = %.6f s",
+                              i, s->t);
+        if (s->walls_on && (y + s->a[i] < ylo || y - s->a[i] > ylo + s->box_h))
+            return vt_err_set(err, VT_EPHYSICS,
+                              "disk %d (radius %.4g) left the box at t = %.6f s: y = %.6g cm, "
+                              "bottom plate at %.6g cm",
+                              i, s->a[i], s->t, y, ylo);
+    }
+    return VT_OK;
+}
+
+vt_status vt_sim_step(vt_sim *s, vt_err *err)
+{
+    vt_status st;
+    if (!s->forces_valid && (st = initial_forces(s, err)) != VT_OK)
+        return st;
+    const int n = s->n;
+    const double dt = s->dt, hdt = 0.5 * s->dt, w = s->width;
+    for (int i = 0; i < n; i++) {
+        double im = s->inv_m[i], ii = s->inv_i[i];
+        double vx = s->vx[i] + hdt * s->fx[i] * im;
+        double vy = s->vy[i] + hdt * s->fy[i] * im;
+        double om = s->w[i] + hdt * s->tq[i] * ii;
+        s->vx[i] = vx;
+        s->vy[i] = vy;
+        s->w[i] = om;
+        /* Predicted end-of-step velocity, assuming the forces stay as they are. */
+        s->px[i] = vx + hdt * s->fx[i] * im;
+        s->py[i] = vy + hdt * s->fy[i] * im;
+        s->pw[i] = om + hdt * s->tq[i] * ii;
+        double x = s->x[i] + dt * vx;
+        if (x >= w)
+            x -= w;
+        else if (x < 0)
+            x += w;
+        s->x[i] = x;
+        s->y[i] += dt * vy;
+        s->th[i] += dt * om;
+    }
+    s->step++;
+    /* A product, not a running sum, so sample times stay exact over 10⁶ steps. */
+    s->t = s->drive_on ? (double)s->step * dt : 0.0;
+    if ((st = compute_forces(s, err)) != VT_OK)
+        return st;
+    for (int i = 0; i < n; i++) {
+        s->vx[i] += hdt * s->gx[i] * s->inv_m[i];
+        s->vy[i] += hdt * s->gy[i] * s->inv_m[i];
+        s->w[i] += hdt * s->gt[i] * s->inv_i[i];
+    }
+    return check_escape(s, err);
+}
+
+void vt_sim_get_view(const vt_sim *s, vt_sim_view *v)
+{
+    v->n = s->n;
+    v->x = s->x;
+    v->y = s->y;
+    v->vx = s->vx;
+    v->vy = s->vy;
+    v->theta = s->th;
+    v->omega = s->w;
+    v->radius = s->a;
+    v->mass = s->m;
+    v->t = s->t;
+    v->step = s->step;
+    plate_state(s, s->t, &v->plate_y, &v->plate_v);
+    v->dt = s->dt;
+    v->contacts = s->contacts;
+}
+
+void vt_sim_observables(const vt_sim *s, double *Y, double *R, double *kinetic)
+{
+    /* Two-pass variance: the pile sits far from y = 0 relative to its spread. */
+    double sum = 0, ke = 0;
+    for (int i = 0; i < s->n; i++) {
+        sum += s->y[i];
+        ke += 0.5 * s->m[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]) +
+              0.25 * s->m[i] * s->a[i] * s->a[i] * s->w[i] * s->w[i];
+    }
+    double mean = sum / s->n, var = 0;
+    for (int i = 0; i < s->n; i++) {
+        double d = s->y[i] - mean;
+        var += d * d;
+    }
+    if (Y)
+        *Y = mean;
+    if (R)
+        *R = sqrt(var / s->n);
+    if (kinetic)
+        *kinetic = ke;
+}

@@ -1,0 +1,58 @@
+/* Internal state of the engine, shared by its translation units (not installed API). */
+#ifndef VT_ENGINE_H
+#define VT_ENGINE_H
+
+#include "vt_sim.h"
+
+/* One disk–disk pair of the neighbour list, or one disk–plate pair, with its contact history. */
+typedef struct vt_sim_pair {
+    int j;        /* partner disk (pairs only) */
+    int active;   /* overlap was positive at the end of the last step */
+    double ds;    /* total shear displacement δs since the contact began, cm */
+    double fn;    /* normal force at the last step (positive = repulsive), dyn */
+    double ft;    /* tangential force at the last step, dyn */
+    double vn;    /* normal relative velocity at the last step, cm/s */
+} vt_sim_pair;
+
+struct vt_sim {
+    vt_sim_params p;       /* parameters as given */
+    int n;                 /* number of disks */
+    /* per disk, structure of arrays */
+    double *x, *y;         /* position, cm (x wrapped into [0, width)) */
+    double *vx, *vy, *w;   /* velocity (cm/s) and angular velocity (rad/s) */
+    double *th;            /* rotation angle, rad */
+    double *fx, *fy, *tq;  /* force and torque at the current time (first half-kick) */
+    double *gx, *gy, *gt;  /* step-averaged force for the second half-kick (see vt_engine.c) */
+    double *px, *py, *pw;  /* predicted end-of-step velocities for the dashpot */
+    double *a, *m, *inv_m, *inv_i;
+    double *xb, *yb;       /* positions at the last neighbour-list build */
+    vt_sim_pair *wall_lo;  /* [n] contact with the bottom plate */
+    vt_sim_pair *wall_hi;  /* [n] contact with the top plate */
+    /* neighbour list (compressed rows: pairs of disk i are nb[start[i] .. start[i+1]-1], j > i) */
+    int *nb_start, *nb_start_old;
+    vt_sim_pair *nb, *nb_old;
+    int nb_cap, nb_old_cap;
+    int *tmp_i, *tmp_j;    /* candidate pairs while building */
+    int tmp_cap;
+    int nb_stale;          /* positions were set by hand: rebuild before the next forces */
+    /* cell grid used to build the list */
+    int *cell_head, *cell_next;
+    int cell_cap;
+    double skin;           /* list radius beyond contact, cm */
+    double a_max;          /* largest radius, cm */
+    /* constants */
+    double dt, damp, kn, ks, mu, g, width, A, omega, box_h;
+    int shear_truncate;
+    /* time */
+    double t;              /* since the drive started, s */
+    long step;
+    int drive_on, walls_on;
+    int forces_valid;      /* fx, fy, tq hold the forces of the current state */
+    int contacts;          /* contacts with positive overlap after the last step */
+    long rebuilds;         /* neighbour-list builds so far */
+};
+
+vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err);
+int vt_sim_neighbor_needs_rebuild(const vt_sim *s);
+
+#endif
