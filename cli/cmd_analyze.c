@@ -1,9 +1,119 @@
-/* Placeholder until the subcommand lands: it says so and fails. */
+/* vtube analyze RUN: spectra, relaxation times, D(tau) and Q of a run directory (any directory
+ * with series.csv and a run.json holding freq and samples_per_cycle). */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
 #include "cli.h"
+#include "vt_an.h"
+
+static const char usage_text[] =
+    "usage: vtube analyze RUN [--cutoff X] [--cutoff-rule normalized|literal]\n"
+    "                         [--window hann|rect]\n"
+    "\n"
+    "Reads RUN/series.csv (columns t, Y, R by header name) and the keys freq and\n"
+    "samples_per_cycle of RUN/run.json; writes RUN/analysis.json, RUN/spectrum.csv (f,P),\n"
+    "RUN/tau.csv (t_launch,tau,R_launch of each kept interval) and RUN/dtau.csv (tau,D).\n"
+    "docs/analysis.md states every rule.\n"
+    "\n"
+    "  --cutoff X          launch cutoff (default 0.2)\n"
+    "  --cutoff-rule RULE  normalized: keep an interval when (R_launch - R_min)/(R_max - R_min)\n"
+    "                      <= X (default); literal: keep it when R_launch <= X max R (the\n"
+    "                      paper's words, which keep nothing for tall piles)\n"
+    "  --window W          periodogram window: hann (default) or rect\n"
+    "  -h, --help          print this help\n";
+
+static void print_num(const char *fmt, double v)
+{
+    if (isfinite(v))
+        printf(fmt, v);
+    else
+        printf("undefined");
+}
 
 int vt_cmd_analyze(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return vt_cli_failf("'vtube analyze' is not implemented yet");
+    static const struct option longopts[] = {
+        {"cutoff", required_argument, NULL, 'c'},
+        {"cutoff-rule", required_argument, NULL, 'r'},
+        {"window", required_argument, NULL, 'w'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    vt_an_options o;
+    vt_an_options_default(&o);
+    int c, rc;
+    optind = 1;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'c':
+            if ((rc = vt_cli_double("analyze", usage_text, "--cutoff", optarg, 0, 1e6, &o.cutoff)))
+                return rc;
+            break;
+        case 'r':
+            if (!strcmp(optarg, "normalized"))
+                o.cutoff_rule = VT_AN_CUTOFF_NORMALIZED;
+            else if (!strcmp(optarg, "literal"))
+                o.cutoff_rule = VT_AN_CUTOFF_LITERAL;
+            else
+                return vt_cli_usage_error("analyze", usage_text,
+                                          "--cutoff-rule: '%s' is not normalized or literal",
+                                          optarg);
+            break;
+        case 'w':
+            if (!strcmp(optarg, "hann"))
+                o.window = VT_AN_WINDOW_HANN;
+            else if (!strcmp(optarg, "rect"))
+                o.window = VT_AN_WINDOW_RECT;
+            else
+                return vt_cli_usage_error("analyze", usage_text,
+                                          "--window: '%s' is not hann or rect", optarg);
+            break;
+        case 'h':
+            fputs(usage_text, stdout);
+            return VT_EXIT_OK;
+        case ':':
+            return vt_cli_usage_error("analyze", usage_text, "%s needs a value",
+                                      argv[optind - 1]);
+        default:
+            return vt_cli_usage_error("analyze", usage_text, "unknown option '%s'",
+                                      argv[optind - 1]);
+        }
+    }
+    if (optind >= argc)
+        return vt_cli_usage_error("analyze", usage_text, "the run directory is missing");
+    if (argc - optind > 1)
+        return vt_cli_usage_error("analyze", usage_text, "one run directory only ('%s' is extra)",
+                                  argv[optind + 1]);
+    const char *run = argv[optind];
+
+    vt_err err;
+    vt_cli_err_init(&err);
+    vt_an_result r;
+    if (vt_an_analyze_dir(run, &o, &r, &err) != VT_OK)
+        return vt_cli_fail(&err);
+
+    printf("%s: %zu samples, %.6g cycles at f0 = %g Hz, %s window\n", run, r.n_samples,
+           (double)r.n_samples / r.samples_per_cycle, r.freq, vt_an_window_name(o.window));
+    printf("peak      ");
+    print_num("%.6g Hz", r.peak_freq);
+    printf("\nshares    f0 ");
+    print_num("%.4f", r.share_f0);
+    printf("   f0/2 ");
+    print_num("%.4f", r.share_f0_2);
+    printf("   f0/3 ");
+    print_num("%.4f", r.share_f0_3);
+    printf("   dominant %s\n", r.dominant);
+    printf("tau       mean/T ");
+    print_num("%.4f", r.tau_mean_over_T);
+    printf(" (mean ");
+    print_num("%.6g s", r.tau_mean);
+    printf("), %d of %d intervals kept (cutoff %g, %s)\n", r.tau_count, r.tau_total, r.cutoff,
+           vt_an_cutoff_rule_name(r.cutoff_rule));
+    printf("Q         ");
+    print_num("%.6g", r.Q);
+    printf("\nwrote %s/analysis.json, spectrum.csv, tau.csv, dtau.csv\n", run);
+    return VT_EXIT_OK;
 }
