@@ -33,7 +33,7 @@ void vt_sim_params_default(vt_sim_params *p)
     p->gravity = 981.0;
     p->box_height = 1e4;
     p->settle_time_max = 5.0;
-    p->settle_speed = 0.05;
+    p->settle_speed = 1.0;
 }
 
 double vt_sim_amplitude(const vt_sim_params *p)

@@ -84,10 +84,10 @@ vt_status vt_sim_create(vt_sim **out, const vt_sim_params *p, vt_err *err)
 vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err)
 {
     /* The plate rests at 0; settled when every disk is slower than settle_speed, checked every
-     * 10 ms after at least 0.1 s (so a disk placed at rest does not count as settled at once). */
+     * 10 ms after at least 0.2 s (so a disk placed at rest does not count as settled at once). */
     vt_sim_set_drive(s, 0);
     const long check = (long)ceil(0.01 / s->dt);
-    const long min_steps = (long)ceil(0.1 / s->dt);
+    const long min_steps = (long)ceil(0.2 / s->dt);
     const long max_steps = (long)ceil(s->p.settle_time_max / s->dt);
     const double v2 = s->p.settle_speed * s->p.settle_speed;
     long k = 0;

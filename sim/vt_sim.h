@@ -41,7 +41,7 @@ typedef struct vt_sim_params {
     double gravity;         /* g, cm/s² (981) */
     double box_height;      /* top plate above the bottom plate, cm (1e4) */
     double settle_time_max; /* longest settling before the drive starts, s (5) */
-    double settle_speed;    /* settling ends when every disk is slower than this, cm/s (0.05) */
+    double settle_speed;    /* settling ends when every disk is slower than this, cm/s (1) */
 } vt_sim_params;
 
 void vt_sim_params_default(vt_sim_params *p);
