@@ -166,12 +166,13 @@ size_t vt_an_peak_bin(const double *P, size_t n_freq, double df, double floor_hz
 void vt_an_dominant(double s1, double s2, double s3, double min_share, double ratio,
                     char out[8]);
 
-/* Recompaction minima of R[0..n-1]: local minima (a flat bottom counts once) whose prominence is
- * at least prom_abs on both sides: walking away from the minimum, R rises to >= R_min + prom_abs
- * before it drops below R_min and before the series ends. For each, min_index is its deepest
- * sample and compact_index the earliest sample j <= min_index such that every sample in
- * [j, min_index] is <= R_min + tol_abs (when the pile became compact). Arrays need n entries;
- * returns the count. */
+/* Recompaction minima of R[0..n-1]: local minima (a flat bottom counts once, at its first
+ * sample) whose prominence is at least prom_abs on both sides: walking away from the minimum, R
+ * rises to >= R_min + prom_abs before it drops below R_min (to or below, on the left, so that of
+ * equal minima in one basin only the first counts) and before the series ends. For each,
+ * min_index is its deepest sample and compact_index the first sample after the left rise (the
+ * last sample >= R_min + prom_abs before the minimum) that is <= R_min + tol_abs: when the pile
+ * became compact. Arrays need n entries; returns the count. */
 size_t vt_an_find_minima(const double *R, size_t n, double prom_abs, double tol_abs,
                          size_t *min_index, size_t *compact_index);
 

@@ -7,9 +7,10 @@
 #include "vt_an.h"
 
 /* Walk from i in direction dir (+1/-1): 1 when R reaches >= thr before it drops below v (or to v,
- * when ties_fail, so that of equal minima only the first counts) and before the series ends. */
+ * when ties_fail, so that of equal minima only the first counts) and before the series ends;
+ * *edge receives the sample where it reached thr. */
 static int rises_to(const double *R, size_t n, size_t i, int dir, double v, double thr,
-                    int ties_fail)
+                    int ties_fail, size_t *edge)
 {
     size_t k = i;
     for (;;) {
@@ -22,8 +23,10 @@ static int rises_to(const double *R, size_t n, size_t i, int dir, double v, doub
                 return 0;
             k++;
         }
-        if (R[k] >= thr)
+        if (R[k] >= thr) {
+            *edge = k;
             return 1;
+        }
         if (R[k] < v || (ties_fail && R[k] == v))
             return 0;
     }
@@ -47,10 +50,15 @@ size_t vt_an_find_minima(const double *R, size_t n, double prom_abs, double tol_
             j++;
         if (j < n && R[j] > R[i]) {
             double v = R[i], thr = v + prom_abs;
-            if (rises_to(R, n, i, -1, v, thr, 1) && rises_to(R, n, j - 1, +1, v, thr, 0)) {
-                size_t c = i;
-                while (c > 0 && R[c - 1] <= v + tol_abs)
-                    c--;
+            size_t left, right;
+            if (rises_to(R, n, i, -1, v, thr, 1, &left) &&
+                rises_to(R, n, j - 1, +1, v, thr, 0, &right)) {
+                /* the pile became compact at the first sample of the basin (after R last stood
+                 * prominence above the minimum) that comes within tol of the minimum: bumps
+                 * smaller than the prominence in between are rest noise */
+                size_t c = left + 1;
+                while (c < i && R[c] > v + tol_abs)
+                    c++;
                 min_index[count] = i;
                 compact_index[count] = c;
                 count++;
