@@ -1,0 +1,94 @@
+/* Sweep summaries: one row per complete run of a sweep directory (its parameters and analysis
+ * values), the per-grid-point mean and spread over seeds, and a strict reader of summary.csv.
+ *
+ * A sweep directory holds SWEEP/runs/<id>/ run directories; a run is complete when its
+ * analysis.json exists. The id is "<H12|N1>_G<gamma>_f<freq>_s<seed>[_<variant>]": the variant
+ * names the run options that differ from the defaults (e.g. "c40_e0.8"), empty for the paper's
+ * parameters; runs that differ only in the seed belong to one grid point. */
+#ifndef VT_AN_SUMMARY_H
+#define VT_AN_SUMMARY_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vt_err.h"
+
+/* Values averaged over seeds, in this order in summary_points.csv. */
+typedef enum vt_an_summary_field {
+    VT_AN_SUM_PEAK_FREQ = 0, /* Hz */
+    VT_AN_SUM_SHARE_F0,
+    VT_AN_SUM_SHARE_F0_2,
+    VT_AN_SUM_SHARE_F0_3,
+    VT_AN_SUM_TAU_MEAN,      /* s */
+    VT_AN_SUM_TAU_MEAN_OVER_T,
+    VT_AN_SUM_TAU_COUNT,
+    VT_AN_SUM_Q,             /* 1/s */
+    VT_AN_SUM_NFIELDS
+} vt_an_summary_field;
+
+/* Column names of the fields above. */
+const char *vt_an_summary_field_name(vt_an_summary_field f);
+
+typedef struct vt_an_summary_row {
+    char id[160];           /* run directory name under SWEEP/runs/ */
+    char variant[128];      /* non-default run options of the id ("" = the paper's defaults) */
+    int H;                  /* layers (0 when sized by particle count) */
+    int N;                  /* disks */
+    double gamma, freq;     /* Γ, f (Hz) */
+    uint64_t seed;
+    int cycles, transient;  /* measured and discarded drive cycles */
+    double restitution;     /* requested e_pp, NaN when the damping was given */
+    double e_pp, e_pw;      /* restitution of two mean disks, of a mean disk on the wall */
+    double v[VT_AN_SUM_NFIELDS]; /* analysis values (NaN when undefined) */
+    char dominant[8];       /* "1/1", "1/2", "1/3" or "none" */
+    double cutoff;          /* the launch cutoff of the analysis */
+} vt_an_summary_row;
+
+typedef struct vt_an_summary {
+    size_t n, cap;
+    vt_an_summary_row *rows;
+} vt_an_summary;
+
+vt_status vt_an_summary_create(vt_an_summary **s, vt_err *err);
+void vt_an_summary_free(vt_an_summary *s);
+vt_status vt_an_summary_append(vt_an_summary *s, const vt_an_summary_row *row, vt_err *err);
+
+/* Split an id into its variant (the part after the seed token); 0 on success, -1 if the id does
+ * not have the sweep form. */
+int vt_an_summary_id_variant(const char *id, char *variant, size_t size);
+
+/* One row from a complete run directory (run.json + analysis.json). */
+vt_status vt_an_summary_row_from_run(const char *run_dir, const char *id, vt_an_summary_row *row,
+                                     vt_err *err);
+/* Every complete run under sweep_dir/runs/ (directories starting with '.' are skipped: they are
+ * runs in progress), sorted. Incomplete runs are counted in *incomplete (may be NULL). */
+vt_status vt_an_summary_collect(const char *sweep_dir, vt_an_summary **s, size_t *incomplete,
+                                vt_err *err);
+/* Deterministic order: variant, Γ, f, H, N, seed, id. */
+void vt_an_summary_sort(vt_an_summary *s);
+
+/* Mean and sample standard deviation (n - 1) over the seeds of one grid point; fields that are
+ * undefined in some runs are averaged over the runs where they are defined (count in n_def). */
+typedef struct vt_an_summary_point {
+    char variant[128];
+    int H, N;
+    double gamma, freq;
+    int n;                           /* runs (seeds) */
+    int n_def[VT_AN_SUM_NFIELDS];    /* runs where the field is defined */
+    double mean[VT_AN_SUM_NFIELDS];  /* NaN when n_def = 0 */
+    double sd[VT_AN_SUM_NFIELDS];    /* NaN when n_def < 2 */
+    char dominant[8];                /* the most frequent dominant mode */
+    int dominant_count;              /* runs with that mode */
+} vt_an_summary_point;
+
+/* Group a sorted summary into grid points (in the same order). *pts is malloc'ed. */
+vt_status vt_an_summary_points(const vt_an_summary *s, vt_an_summary_point **pts, size_t *n,
+                               vt_err *err);
+
+/* Write sweep_dir/summary.csv and sweep_dir/summary_points.csv (temporary names, renamed). */
+vt_status vt_an_summary_write(const vt_an_summary *s, const char *sweep_dir, vt_err *err);
+
+/* Read a summary.csv; errors name the file, the line and the column. */
+vt_status vt_an_summary_read(const char *path, vt_an_summary **s, vt_err *err);
+
+#endif

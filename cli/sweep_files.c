@@ -1,0 +1,63 @@
+/* File-system chores of a sweep: removing a directory tree, making directories, and clearing
+ * the temporary run directories that an interrupted sweep left behind. */
+#define _XOPEN_SOURCE 700
+#include "sweep_files.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <ftw.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
+{
+    (void)st;
+    (void)flag;
+    (void)ftw;
+    return remove(path) == 0 || errno == ENOENT ? 0 : -1;
+}
+
+int vt_sweep_rmtree(const char *path)
+{
+    struct stat st;
+    if (lstat(path, &st) != 0)
+        return errno == ENOENT ? 0 : -1;
+    return nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+int vt_sweep_mkdir(const char *path)
+{
+    if (mkdir(path, 0777) == 0)
+        return 0;
+    struct stat st;
+    if (errno == EEXIST && stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return 0;
+    return -1;
+}
+
+int vt_sweep_clear_stale(const char *runs_dir)
+{
+    DIR *d = opendir(runs_dir);
+    if (!d)
+        return 0;
+    int removed = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        /* .tmp-<pid>-<id>: its sweep process is gone when kill(pid, 0) says ESRCH. */
+        if (strncmp(e->d_name, ".tmp-", 5) != 0)
+            continue;
+        long pid = strtol(e->d_name + 5, NULL, 10);
+        if (pid > 0 && (kill((pid_t)pid, 0) == 0 || errno != ESRCH))
+            continue;
+        char path[4352];
+        snprintf(path, sizeof path, "%s/%s", runs_dir, e->d_name);
+        if (vt_sweep_rmtree(path) == 0)
+            removed++;
+    }
+    closedir(d);
+    return removed;
+}

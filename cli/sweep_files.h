@@ -1,0 +1,12 @@
+/* File-system helpers of `vtube sweep`. */
+#ifndef VT_CLI_SWEEP_FILES_H
+#define VT_CLI_SWEEP_FILES_H
+
+/* Remove path and everything below it (no error when it does not exist); 0 or -1 (errno). */
+int vt_sweep_rmtree(const char *path);
+/* mkdir that accepts an existing directory; 0 or -1 (errno). */
+int vt_sweep_mkdir(const char *path);
+/* Remove runs_dir/.tmp-<pid>-* directories whose process no longer exists; returns how many. */
+int vt_sweep_clear_stale(const char *runs_dir);
+
+#endif
