@@ -133,8 +133,11 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->box_h = p->box_height;
     s->shear_truncate = p->shear == VT_SIM_SHEAR_TRUNCATE;
     s->walls_on = 1;
+    s->half_gdt = 0.5 * s->dt * s->damp;
+    s->inv_1h = 1.0 / (1.0 + s->half_gdt);
     /* Skin: a list radius a fraction of a radius beyond contact; rebuilt when a disk moved half of it. */
     s->skin = 0.25 * s->a_max;
+    if (getenv("VT_SKIN")) s->skin = atof(getenv("VT_SKIN")) * s->a_max;
     if (s->width <= 2.0 * (2.0 * s->a_max + s->skin))
         s->skin = 0.5 * (0.5 * s->width - 2.0 * s->a_max);
     const char *what;
@@ -203,92 +206,86 @@ static inline double wrap_dx(double dx, double w)
     return dx;
 }
 
-/* Add the step-averaged and end-of-step contributions of one contact to disk i (and j >= 0). */
-static inline void apply(vt_sim *s, int i, int j, const vt_sim_contact_geom *g, double ai,
-                         double aj, double fn, double ft, double gn, double gt)
+/* The scalar forces of one contact along n̂ and t̂: at the end of the step (fn, ft) and averaged
+ * over the step (gn, gt). */
+typedef struct contact_force {
+    double fn, ft, gn, gt;
+} contact_force;
+
+/* A contact that was active and still overlaps: the common case, kept lean. The end-of-step
+ * normal velocity is v_pred + (dt/2)(fn − fn_old)/m_e with this contact's own force implicit:
+ * fn (1 + h) = k δ − γ m_e v_pred + h fn_old, h = γ dt / 2. */
+static inline void contact_ongoing(const vt_sim *s, vt_sim_pair *c, const vt_sim_contact_geom *g,
+                                   double vt_half, contact_force *out)
 {
-    double tx = -g->ny, ty = g->nx;
-    double fxv = fn * g->nx + ft * tx, fyv = fn * g->ny + ft * ty;
-    double gxv = gn * g->nx + gt * tx, gyv = gn * g->ny + gt * ty;
-    s->fx[i] += fxv;
-    s->fy[i] += fyv;
-    s->tq[i] -= ai * ft;
-    s->gx[i] += gxv;
-    s->gy[i] += gyv;
-    s->gt[i] -= ai * gt;
-    if (j >= 0) {
-        s->fx[j] -= fxv;
-        s->fy[j] -= fyv;
-        s->tq[j] -= aj * ft;
-        s->gx[j] -= gxv;
-        s->gy[j] -= gyv;
-        s->gt[j] -= aj * gt;
-    }
+    double fn = (vt_sim_contact_normal_elastic(s->kn, g->overlap) +
+                 vt_sim_contact_normal_damping(s->damp, g->me, g->vn) + s->half_gdt * c->fn) *
+                s->inv_1h;
+    double ds = c->ds + vt_half * s->dt;
+    double lim = vt_sim_contact_coulomb_limit(s->mu, fn);
+    if (s->shear_truncate)
+        ds = vt_sim_contact_truncate_shear(s->ks, ds, lim);
+    double ft = vt_sim_contact_tangential(s->ks, ds, lim);
+    c->ds = ds;
+    c->fn = fn;
+    c->ft = ft;
+    c->vn = g->vn;
+    out->fn = out->gn = fn;
+    out->ft = out->gt = ft;
 }
 
-/* One contact (pair or plate) at the end of a step. g: geometry at t+dt with predicted velocities;
- * vt_half: tangential velocity over the step; ov_prev: overlap at t (from the drift). */
-static inline void contact_update(vt_sim *s, vt_sim_pair *c, int i, int j,
-                                  const vt_sim_contact_geom *g, double ai, double aj,
-                                  double vt_half, double ov_prev)
+/* A contact that began or ended inside the step (ov_prev: overlap at the step's start). Returns 0
+ * when it contributes nothing. */
+static __attribute__((noinline)) int contact_edge(const vt_sim *s, vt_sim_pair *c,
+                                                  const vt_sim_contact_geom *g, double vt_half,
+                                                  double ov_prev, contact_force *out)
 {
     const double dt = s->dt, gam = s->damp, kn = s->kn, ks = s->ks, mu = s->mu;
-    const double h = 0.5 * dt * gam; /* the dashpot's implicit weight */
+    const double h = s->half_gdt;
     if (g->overlap > 0) {
-        double fn, gn, ft, gtv, ds;
-        if (c->active) {
-            /* End-of-step normal velocity with this contact's own force implicit:
-             * v = v_pred + (dt/2)(fn − fn_old)/m_e  ⇒  fn (1 + h) = k δ − γ m_e v_pred + h fn_old. */
-            fn = (vt_sim_contact_normal_elastic(kn, g->overlap) +
-                  vt_sim_contact_normal_damping(gam, g->me, g->vn) + h * c->fn) /
-                 (1.0 + h);
-            gn = fn;
-            ds = c->ds + vt_half * dt;
-            double lim = vt_sim_contact_coulomb_limit(mu, fn);
-            if (s->shear_truncate)
-                ds = vt_sim_contact_truncate_shear(ks, ds, lim);
-            ft = vt_sim_contact_tangential(ks, ds, lim);
-            gtv = ft;
-        } else {
-            /* Touched inside the step, a fraction sfr after its start: average over the
-             * touching part, [touch, t+dt], trapezoid from f(touch) = −γ m_e v to f(t+dt). */
-            double sfr = ov_prev < 0 ? -ov_prev / (g->overlap - ov_prev) : 0.0;
-            double q = 1.0 - sfr;
-            double fc = vt_sim_contact_normal_damping(gam, g->me, g->vn);
-            double fend = vt_sim_contact_normal_elastic(kn, g->overlap) +
-                          vt_sim_contact_normal_damping(gam, g->me, g->vn);
-            gn = q * (fc + fend) / (1.0 + q * h);
-            fn = fend - h * gn; /* dashpot at v_pred + (dt/2) gn / m_e */
-            ds = vt_half * q * dt;
-            double lim = vt_sim_contact_coulomb_limit(mu, fn);
-            if (s->shear_truncate)
-                ds = vt_sim_contact_truncate_shear(ks, ds, lim);
-            ft = vt_sim_contact_tangential(ks, ds, lim);
-            gtv = q * ft; /* trapezoid from F_s = 0 at the touch (δs = 0) */
-        }
-        apply(s, i, j, g, ai, aj, fn, ft, gn, gtv);
+        /* Touched a fraction sfr into the step: average over [touch, t+dt], trapezoid from
+         * f(touch) = −γ m_e v (zero overlap) to f(t+dt). */
+        double sfr = ov_prev < 0 ? -ov_prev / (g->overlap - ov_prev) : 0.0;
+        double q = 1.0 - sfr;
+        double fc = vt_sim_contact_normal_damping(gam, g->me, g->vn);
+        double fend = vt_sim_contact_normal_elastic(kn, g->overlap) + fc;
+        double gn = q * (fc + fend) / (1.0 + q * h);
+        double fn = fend - h * gn; /* dashpot at v_pred + (dt/2) gn / m_e */
+        double ds = vt_half * q * dt;
+        double lim = vt_sim_contact_coulomb_limit(mu, fn);
+        if (s->shear_truncate)
+            ds = vt_sim_contact_truncate_shear(ks, ds, lim);
+        double ft = vt_sim_contact_tangential(ks, ds, lim);
         c->active = 1;
         c->ds = ds;
         c->fn = fn;
         c->ft = ft;
         c->vn = g->vn;
-        s->contacts++;
-    } else if (c->active) {
-        /* Separated inside the step, a fraction sfr after its start: the first half-kick gave
-         * (dt/2) fn_old; the whole step should give (dt/2) sfr (fn_old + f(separation)). */
-        double sfr = ov_prev > 0 ? ov_prev / (ov_prev - g->overlap) : 0.0;
-        double vc = c->vn + sfr * (g->vn - c->vn);
-        double fc = vt_sim_contact_normal_damping(gam, g->me, vc);
-        double dsc = c->ds + vt_half * sfr * dt;
-        double lim = vt_sim_contact_coulomb_limit(mu, fc);
-        if (s->shear_truncate)
-            dsc = vt_sim_contact_truncate_shear(ks, dsc, lim);
-        double ftc = vt_sim_contact_tangential(ks, dsc, lim);
-        double gn = sfr * (c->fn + fc) - c->fn;
-        double gtv = sfr * (c->ft + ftc) - c->ft;
-        apply(s, i, j, g, ai, aj, 0.0, 0.0, gn, gtv);
-        *c = (vt_sim_pair){.j = c->j};
+        out->fn = fn;
+        out->ft = ft;
+        out->gn = gn;
+        out->gt = q * ft; /* trapezoid from F_s = 0 at the touch (δs = 0) */
+        return 1;
     }
+    if (!c->active)
+        return 0;
+    /* Separated a fraction sfr into the step: the first half-kick gave (dt/2) fn_old; the whole
+     * step should give (dt/2) sfr (fn_old + f(separation)). */
+    double sfr = ov_prev > 0 ? ov_prev / (ov_prev - g->overlap) : 0.0;
+    double vc = c->vn + sfr * (g->vn - c->vn);
+    double fc = vt_sim_contact_normal_damping(gam, g->me, vc);
+    double dsc = c->ds + vt_half * sfr * dt;
+    double lim = vt_sim_contact_coulomb_limit(mu, fc);
+    if (s->shear_truncate)
+        dsc = vt_sim_contact_truncate_shear(ks, dsc, lim);
+    double ftc = vt_sim_contact_tangential(ks, dsc, lim);
+    out->fn = 0;
+    out->ft = 0;
+    out->gn = sfr * (c->fn + fc) - c->fn;
+    out->gt = sfr * (c->ft + ftc) - c->ft;
+    c->active = 0;
+    c->ds = c->fn = c->ft = c->vn = 0;
+    return 1;
 }
 
 /* Forces at the current positions; predicted velocities in px, py, pw. */
@@ -301,36 +298,68 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
         if (st != VT_OK)
             return st;
     }
-    s->contacts = 0;
+    int contacts = 0;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
     for (int i = 0; i < n; i++) {
-        s->fx[i] = s->gx[i] = 0;
-        s->fy[i] = s->gy[i] = -s->m[i] * s->g;
-        s->tq[i] = s->gt[i] = 0;
+        fx[i] = gx[i] = 0;
+        fy[i] = gy[i] = -s->m[i] * s->g;
+        tq[i] = gt[i] = 0;
     }
-    const double *x = s->x, *y = s->y, *a = s->a, *m = s->m;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+    const double *restrict px = s->px, *restrict py = s->py, *restrict pw = s->pw;
+    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict om = s->w;
     for (int i = 0; i < n; i++) {
         const double xi = x[i], yi = y[i], ai = a[i];
-        for (int k = s->nb_start[i]; k < s->nb_start[i + 1]; k++) {
+        /* Disk i's sums stay in registers over its row. */
+        double fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
+        const int end = s->nb_start[i + 1];
+        for (int k = s->nb_start[i]; k < end; k++) {
             vt_sim_pair *c = &s->nb[k];
             const int j = c->j;
             double dx = wrap_dx(xi - x[j], w), dy = yi - y[j];
-            double sum = ai + a[j];
+            const double sum = c->sum;
             if (dx * dx + dy * dy >= sum * sum && !c->active)
                 continue;
+            const double aj = a[j];
             vt_sim_contact_geom g;
-            double me = m[i] * m[j] / (m[i] + m[j]);
-            vt_sim_contact_pair_geom(&g, dx, dy, ai, a[j], s->px[i] - s->px[j],
-                                     s->py[i] - s->py[j], s->pw[i], s->pw[j], me);
+            vt_sim_contact_pair_geom(&g, dx, dy, ai, aj, px[i] - px[j], py[i] - py[j], pw[i],
+                                     pw[j], c->me);
             /* Over the step the disks moved with their half-step velocities. */
-            double hvx = s->vx[i] - s->vx[j], hvy = s->vy[i] - s->vy[j];
-            double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * s->w[i] + a[j] * s->w[j]);
-            double ov_prev = 0;
-            if (g.overlap > 0 ? !c->active : c->active) {
+            double hvx = vx[i] - vx[j], hvy = vy[i] - vy[j];
+            double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * om[i] + aj * om[j]);
+            contact_force cf;
+            if (g.overlap > 0 && c->active) {
+                contact_ongoing(s, c, &g, vt_half, &cf);
+            } else {
                 double ox = dx - dt * hvx, oy = dy - dt * hvy;
-                ov_prev = sum - sqrt(ox * ox + oy * oy);
+                double ov_prev = sum - sqrt(ox * ox + oy * oy);
+                if (!contact_edge(s, c, &g, vt_half, ov_prev, &cf))
+                    continue;
             }
-            contact_update(s, c, i, j, &g, ai, a[j], vt_half, ov_prev);
+            contacts += g.overlap > 0;
+            double tx = -g.ny, ty = g.nx;
+            double fxv = cf.fn * g.nx + cf.ft * tx, fyv = cf.fn * g.ny + cf.ft * ty;
+            double gxv = cf.gn * g.nx + cf.gt * tx, gyv = cf.gn * g.ny + cf.gt * ty;
+            fxi += fxv;
+            fyi += fyv;
+            tqi -= ai * cf.ft;
+            gxi += gxv;
+            gyi += gyv;
+            gti -= ai * cf.gt;
+            fx[j] -= fxv;
+            fy[j] -= fyv;
+            tq[j] -= aj * cf.ft;
+            gx[j] -= gxv;
+            gy[j] -= gyv;
+            gt[j] -= aj * cf.gt;
         }
+        fx[i] += fxi;
+        fy[i] += fyi;
+        tq[i] += tqi;
+        gx[i] += gxi;
+        gy[i] += gyi;
+        gt[i] += gti;
     }
     if (s->walls_on) {
         double ylo, vlo;
@@ -341,26 +370,37 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
             for (int side = 1; side >= -1; side -= 2) {
                 vt_sim_pair *c = side > 0 ? &s->wall_lo[i] : &s->wall_hi[i];
                 double yp = side > 0 ? ylo : yhi;
-                double gap = side * (y[i] - yp);
-                if (gap >= ai && !c->active)
+                if (side * (y[i] - yp) >= ai && !c->active)
                     continue;
                 vt_sim_contact_geom g;
-                vt_sim_contact_wall_geom(&g, side, y[i], yp, ai, s->px[i], s->py[i], vlo,
-                                         s->pw[i], m[i]);
-                double vt_half = -side * s->vx[i] - ai * s->w[i];
-                double ov_prev = 0;
-                if (g.overlap > 0 ? !c->active : c->active) {
+                vt_sim_contact_wall_geom(&g, side, y[i], yp, ai, px[i], py[i], vlo, pw[i],
+                                         s->m[i]);
+                double vt_half = -side * vx[i] - ai * om[i];
+                contact_force cf;
+                if (g.overlap > 0 && c->active) {
+                    contact_ongoing(s, c, &g, vt_half, &cf);
+                } else {
                     /* Overlap at the start of the step: undo the disk's and the plate's drift. */
                     double yp0, vp0;
                     plate_state(s, s->t - dt, &yp0, &vp0);
                     if (side < 0)
                         yp0 += s->box_h;
-                    ov_prev = ai - side * ((y[i] - dt * s->vy[i]) - yp0);
+                    double ov_prev = ai - side * ((y[i] - dt * vy[i]) - yp0);
+                    if (!contact_edge(s, c, &g, vt_half, ov_prev, &cf))
+                        continue;
                 }
-                contact_update(s, c, i, -1, &g, ai, 0.0, vt_half, ov_prev);
+                contacts += g.overlap > 0;
+                /* n̂ = (0, side), t̂ = (−side, 0). */
+                fx[i] += -side * cf.ft;
+                fy[i] += side * cf.fn;
+                tq[i] -= ai * cf.ft;
+                gx[i] += -side * cf.gt;
+                gy[i] += side * cf.gn;
+                gt[i] -= ai * cf.gt;
             }
         }
     }
+    s->contacts = contacts;
     return VT_OK;
 }
 

@@ -12,6 +12,8 @@ typedef struct vt_sim_pair {
     double fn;    /* normal force at the last step (positive = repulsive), dyn */
     double ft;    /* tangential force at the last step, dyn */
     double vn;    /* normal relative velocity at the last step, cm/s */
+    double sum;   /* a_i + a_j, cm (pairs) */
+    double me;    /* effective mass m_i m_j / (m_i + m_j), g (pairs) */
 } vt_sim_pair;
 
 struct vt_sim {
@@ -42,6 +44,7 @@ struct vt_sim {
     double a_max;          /* largest radius, cm */
     /* constants */
     double dt, damp, kn, ks, mu, g, width, A, omega, box_h;
+    double half_gdt, inv_1h; /* γ dt / 2 and 1 / (1 + γ dt / 2) for the implicit dashpot */
     int shear_truncate;
     /* time */
     double t;              /* since the drive started, s */

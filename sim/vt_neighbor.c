@@ -1,7 +1,7 @@
 /* Verlet neighbour list built from a cell grid, so the cost stays O(N) in wide boxes.
  *
- * A pair is listed when its gap is below the skin; the list is rebuilt when any disk has moved
- * more than half the skin since the last build, so no contact can start between builds. Each
+ * A pair is listed when its gap is below the skin; the list is rebuilt before any unlisted pair
+ * can touch (see vt_sim_neighbor_needs_rebuild). Each
  * row (pairs i < j of disk i) is sorted by j, which makes the force summation order, and with it
  * every result, a pure function of the state. Contact histories move from the old list to the new. */
 #include <math.h>
@@ -21,15 +21,21 @@ static inline double wrap_dx(double dx, double w)
 
 int vt_sim_neighbor_needs_rebuild(const vt_sim *s)
 {
+    /* A pair's separation changed by |d_i − d_j| since the build, which is at most the diagonal of
+     * the box bounding all displacements d. Unlisted pairs were a skin apart, so no contact can
+     * start before that diagonal reaches the skin; a pile moving as a whole never triggers it. */
     if (s->nb_stale || s->rebuilds == 0)
         return 1;
-    double lim = 0.25 * s->skin * s->skin;
+    double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
     for (int i = 0; i < s->n; i++) {
         double dx = wrap_dx(s->x[i] - s->xb[i], s->width), dy = s->y[i] - s->yb[i];
-        if (dx * dx + dy * dy > lim)
-            return 1;
+        lo_x = dx < lo_x ? dx : lo_x;
+        hi_x = dx > hi_x ? dx : hi_x;
+        lo_y = dy < lo_y ? dy : lo_y;
+        hi_y = dy > hi_y ? dy : hi_y;
     }
-    return 0;
+    double ex = hi_x - lo_x, ey = hi_y - lo_y;
+    return ex * ex + ey * ey >= s->skin * s->skin;
 }
 
 static int grow_int(int **p, int need, int *cap)
@@ -169,7 +175,9 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
         for (int k = 0; k < count; k++) {
             int i = s->tmp_i[k];
             int pos = s->nb_start[i]++;
-            s->nb[pos] = (vt_sim_pair){.j = s->tmp_j[k]};
+            int j = s->tmp_j[k];
+            s->nb[pos] = (vt_sim_pair){
+                .j = j, .sum = s->a[i] + s->a[j], .me = s->m[i] * s->m[j] / (s->m[i] + s->m[j])};
         }
         for (int i = n; i > 0; i--)
             s->nb_start[i] = s->nb_start[i - 1];
