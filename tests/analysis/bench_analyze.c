@@ -1,7 +1,7 @@
 /* Speed of the analysis stage: times vt_an_ctx_analyze_dir (read series.csv and run.json,
  * analyse, write the four outputs) on a 200-cycle run at 100 samples per cycle.
- * usage: bench_analyze [RUN_DIR] [REPEATS]. Without RUN_DIR it writes a synthetic run of that
- * size (six columns like `vtube run`) into a temporary directory and removes it afterwards.
+ * usage: bench_analyze [RUN_DIR] [REPEATS]. Without RUN_DIR (or with "") it writes a synthetic
+ * run of that size (six columns like `vtube run`) into a temporary directory, removed after.
  * Prints the median and the fastest time per analysis and its parts, in milliseconds. */
 #include <math.h>
 #include <stdio.h>
@@ -58,7 +58,7 @@ static int write_synthetic(const char *dir)
 int main(int argc, char **argv)
 {
     char tmpl[] = "/tmp/vtube-bench-analysis-XXXXXX";
-    const char *dir = argc > 1 ? argv[1] : NULL;
+    const char *dir = argc > 1 && argv[1][0] ? argv[1] : NULL; /* "" = synthetic */
     int reps = argc > 2 ? atoi(argv[2]) : 50;
     if (reps < 1)
         reps = 1;
