@@ -1,8 +1,8 @@
 # tests for analysis: unit tests of the pure functions, CLI tests of `vtube analyze` on hand-made
 # and broken run directories, and a physics check of the cutoff on a simulated H = 12 run.
-foreach(t test_spectrum test_tau)
+foreach(t test_spectrum test_tau test_threads)
   add_executable(${t} ${t}.c)
-  target_link_libraries(${t} PRIVATE vtanalysis)
+  target_link_libraries(${t} PRIVATE vtanalysis Threads::Threads)
   add_test(NAME analysis.${t} COMMAND ${t})
   set_tests_properties(analysis.${t} PROPERTIES LABELS "unit" TIMEOUT 60)
 endforeach()
