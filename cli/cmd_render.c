@@ -1,9 +1,161 @@
-/* Placeholder until the subcommand lands: it says so and fails. */
+/* vtube render: draw the frames of a run into DIR/frame_000000.png ... on every core. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
 #include "cli.h"
+#include "vt_render.h"
+
+static const char usage[] =
+    "usage: vtube render RUN -o DIR [options]\n"
+    "\n"
+    "Draw the recorded frames of RUN (a run directory with frames.vtf, or a .vtf file) into\n"
+    "DIR/frame_000000.png, frame_000001.png, ... (one PNG per selected frame).\n"
+    "\n"
+    "options:\n"
+    "  -o, --output DIR     output directory (created; must be empty unless --force)\n"
+    "      --size WxH       image size in pixels (1280x720)\n"
+    "      --cycles a:b     only frames with a <= t f <= b, in drive cycles since the\n"
+    "                       vibration started ('a:' or ':b' leave one end open; all frames)\n"
+    "      --every K        every K-th frame of the selection (1)\n"
+    "      --color MODE     disk colour: layer (initial layer), speed or spin (layer)\n"
+    "      --no-chart       leave out the strip chart of Y(t) and the plate\n"
+    "  -j, --jobs N         rendering threads (number of cores)\n"
+    "      --force          write into a non-empty DIR\n"
+    "  -h, --help           show this help\n";
+
+static void render_progress(void *user, size_t done, size_t total)
+{
+    vt_cli_progress_update(user, "render", (double)done, (double)total);
+}
 
 int vt_cmd_render(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return vt_cli_failf("'vtube render' is not implemented yet");
+    const char *cmd = "render";
+    static const struct option longopts[] = {
+        {"output", required_argument, NULL, 'o'}, {"size", required_argument, NULL, 's'},
+        {"cycles", required_argument, NULL, 'c'}, {"every", required_argument, NULL, 'e'},
+        {"color", required_argument, NULL, 'C'},  {"no-chart", no_argument, NULL, 'n'},
+        {"jobs", required_argument, NULL, 'j'},   {"force", no_argument, NULL, 'f'},
+        {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
+    vt_render_opts ro;
+    vt_render_opts_default(&ro);
+    const char *out = NULL;
+    double ca = -INFINITY, cb = INFINITY;
+    int every = 1, force = 0, rc;
+    long nproc = sysconf(_SC_NPROCESSORS_ONLN);
+    int jobs = nproc > 0 ? (int)nproc : 1;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, "o:j:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'o':
+            out = optarg;
+            break;
+        case 's':
+            if (vt_render_parse_size(optarg, &ro.width, &ro.height))
+                return vt_cli_usage_error(cmd, usage,
+                                          "--size: '%s' is not WIDTHxHEIGHT (16..8192 each)",
+                                          optarg);
+            break;
+        case 'c':
+            if (vt_render_parse_cycles(optarg, &ca, &cb))
+                return vt_cli_usage_error(cmd, usage, "--cycles: '%s' is not a:b with a < b",
+                                          optarg);
+            break;
+        case 'e':
+            if ((rc = vt_cli_int(cmd, usage, "--every", optarg, 1, 1000000, &every)))
+                return rc;
+            break;
+        case 'C': {
+            int m = vt_render_color_parse(optarg);
+            if (m < 0)
+                return vt_cli_usage_error(cmd, usage,
+                                          "--color: '%s' is not layer, speed or spin", optarg);
+            ro.color = (vt_render_color)m;
+            break;
+        }
+        case 'n':
+            ro.chart = 0;
+            break;
+        case 'j':
+            if ((rc = vt_cli_int(cmd, usage, "--jobs", optarg, 1, 256, &jobs)))
+                return rc;
+            break;
+        case 'f':
+            force = 1;
+            break;
+        case 'h':
+            fputs(usage, stdout);
+            return VT_EXIT_OK;
+        default:
+            return vt_cli_usage_error(cmd, usage, "unknown or incomplete option");
+        }
+    }
+    if (optind >= argc)
+        return vt_cli_usage_error(cmd, usage, "missing RUN");
+    if (optind + 1 < argc)
+        return vt_cli_usage_error(cmd, usage, "unexpected argument '%s'", argv[optind + 1]);
+    if (!out)
+        return vt_cli_usage_error(cmd, usage, "missing -o DIR");
+    if (ro.width < 320 || ro.height < 180)
+        return vt_cli_usage_error(cmd, usage, "--size: at least 320x180");
+    const char *run = argv[optind];
+
+    vt_err err;
+    vt_cli_err_init(&err);
+    vt_sim_frames_reader *r = NULL;
+    if (vt_render_open_run(&r, run, &err) != VT_OK)
+        return vt_cli_fail(&err);
+    size_t first, last;
+    if (vt_render_window(r, ca, cb, &first, &last, &err) != VT_OK) {
+        vt_sim_frames_reader_close(r);
+        return vt_cli_fail(&err);
+    }
+    size_t count = (last - first) / (size_t)every + 1;
+    size_t *frames = malloc(count * sizeof *frames);
+    vt_render_scene *sc = NULL;
+    if (!frames) {
+        vt_sim_frames_reader_close(r);
+        return vt_cli_failf("out of memory");
+    }
+    for (size_t j = 0; j < count; j++)
+        frames[j] = first + j * (size_t)every;
+    rc = VT_EXIT_FAIL;
+    if (vt_render_scene_from_reader(&sc, r, first, last, &ro, &err) != VT_OK) {
+        vt_cli_fail(&err);
+        goto done;
+    }
+    if (vt_cli_prepare_outdir(out, force) != 0)
+        goto done;
+    vt_cli_progress progress;
+    vt_cli_progress_init(&progress, "frames");
+    vt_render_job job = {.reader = r,
+                         .scene = sc,
+                         .frames = frames,
+                         .count = count,
+                         .threads = jobs,
+                         .progress = render_progress,
+                         .user = &progress};
+    double t0 = vt_cli_now();
+    vt_status st = vt_render_png_sequence(&job, out, &err);
+    vt_cli_progress_done(&progress);
+    if (st != VT_OK) {
+        vt_cli_fail(&err);
+        goto done;
+    }
+    double el = vt_cli_now() - t0;
+    printf("wrote %zu frames (%dx%d, colour %s) to %s/frame_%06d.png .. frame_%06zu.png in %.1f s "
+           "(%.1f frames/s)\n",
+           count, ro.width, ro.height, vt_render_color_name(ro.color), out, 0, count - 1, el,
+           el > 0 ? count / el : 0.0);
+    rc = VT_EXIT_OK;
+done:
+    vt_render_scene_free(sc);
+    free(frames);
+    vt_sim_frames_reader_close(r);
+    return rc;
 }

@@ -1,0 +1,132 @@
+/* PNG sequences on several threads: each thread owns a canvas and a frame buffer and takes the
+ * next output frame from a shared counter; the calling thread reports progress. */
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vt_render.h"
+
+typedef struct seq_shared {
+    const vt_render_job *job;
+    const char *dir;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    size_t next;        /* next output frame to take */
+    size_t done;        /* frames written */
+    int running;        /* threads still working */
+    int failed;         /* set by the first failure: everyone stops */
+    vt_err err;         /* that failure */
+} seq_shared;
+
+static void fail(seq_shared *s, const vt_err *e)
+{
+    pthread_mutex_lock(&s->mu);
+    if (!s->failed) {
+        s->failed = 1;
+        s->err.code = e->code;
+        memcpy(s->err.msg, e->msg, sizeof s->err.msg);
+    }
+    pthread_mutex_unlock(&s->mu);
+}
+
+static void *seq_worker(void *arg)
+{
+    seq_shared *s = arg;
+    const vt_render_job *job = s->job;
+    vt_err err = {0};
+    vt_render_canvas *cv = NULL;
+    vt_sim_frame f = {0};
+    char path[4096];
+    const vt_sim_frames_header *h = vt_sim_frames_reader_header(job->reader);
+    if (vt_render_canvas_create(&cv, job->scene, &err) != VT_OK ||
+        vt_sim_frame_alloc(&f, h->n, &err) != VT_OK) {
+        fail(s, &err);
+        goto out;
+    }
+    for (;;) {
+        pthread_mutex_lock(&s->mu);
+        size_t j = s->next++;
+        int stop = s->failed || j >= job->count;
+        pthread_mutex_unlock(&s->mu);
+        if (stop)
+            break;
+        if (vt_sim_frames_reader_get(job->reader, job->frames[j], &f, &err) != VT_OK) {
+            fail(s, &err);
+            break;
+        }
+        vt_render_canvas_draw(cv, &f);
+        snprintf(path, sizeof path, "%s/frame_%06zu.png", s->dir, j);
+        if (vt_render_canvas_write_png(cv, path, &err) != VT_OK) {
+            fail(s, &err);
+            break;
+        }
+        pthread_mutex_lock(&s->mu);
+        s->done++;
+        pthread_cond_signal(&s->cv);
+        pthread_mutex_unlock(&s->mu);
+    }
+out:
+    vt_sim_frame_release(&f);
+    vt_render_canvas_free(cv);
+    pthread_mutex_lock(&s->mu);
+    s->running--;
+    pthread_cond_signal(&s->cv);
+    pthread_mutex_unlock(&s->mu);
+    return NULL;
+}
+
+vt_status vt_render_png_sequence(const vt_render_job *job, const char *dir, vt_err *err)
+{
+    int nt = job->threads < 1 ? 1 : job->threads;
+    if ((size_t)nt > job->count && job->count > 0)
+        nt = (int)job->count;
+    seq_shared s = {.job = job, .dir = dir};
+    pthread_mutex_init(&s.mu, NULL);
+    pthread_cond_init(&s.cv, NULL);
+    pthread_t *th = calloc((size_t)nt, sizeof *th);
+    if (!th)
+        return vt_err_set(err, VT_ENOMEM, "out of memory starting threads");
+    int started = 0;
+    for (int i = 0; i < nt; i++) {
+        pthread_mutex_lock(&s.mu);
+        s.running++;
+        pthread_mutex_unlock(&s.mu);
+        if (pthread_create(&th[i], NULL, seq_worker, &s) != 0) {
+            pthread_mutex_lock(&s.mu);
+            s.running--;
+            pthread_mutex_unlock(&s.mu);
+            break;
+        }
+        started++;
+    }
+    if (started == 0) {
+        free(th);
+        return vt_err_set(err, VT_ENOMEM, "cannot start a rendering thread");
+    }
+    /* report progress from this thread until every worker has finished */
+    pthread_mutex_lock(&s.mu);
+    size_t reported = (size_t)-1;
+    while (s.running > 0) {
+        if (s.done != reported && job->progress) {
+            reported = s.done;
+            size_t d = s.done;
+            pthread_mutex_unlock(&s.mu);
+            job->progress(job->user, d, job->count);
+            pthread_mutex_lock(&s.mu);
+            continue;
+        }
+        pthread_cond_wait(&s.cv, &s.mu);
+    }
+    pthread_mutex_unlock(&s.mu);
+    for (int i = 0; i < started; i++)
+        pthread_join(th[i], NULL);
+    free(th);
+    if (job->progress && !s.failed)
+        job->progress(job->user, s.done, job->count);
+    pthread_mutex_destroy(&s.mu);
+    pthread_cond_destroy(&s.cv);
+    if (s.failed)
+        return vt_err_set(err, s.err.code, "%s", s.err.msg);
+    return VT_OK;
+}
