@@ -98,7 +98,7 @@ void vt_an_series_free(vt_an_series *s);
 /* Everything an analysis computed, kept in memory (for figures and tests). */
 typedef struct vt_an_interval {
     double t_launch; /* compaction time of the minimum that starts the interval, s */
-    double tau;      /* time to the next compaction, s */
+    double tau;      /* time to the next compaction, s (samples between them / fs) */
     double R_launch; /* R at the minimum that starts the interval, cm */
     int kept;        /* passed the launch cutoff */
 } vt_an_interval;

@@ -80,6 +80,7 @@ static vt_status analyze_tau(const vt_an_series *s, const vt_an_options *o, vt_a
 {
     vt_an_result *r = &d->result;
     size_t n = s->n;
+    double fs = s->freq * s->samples_per_cycle;
     d->n = n;
     d->t = s->t;
     d->R = s->R;
@@ -102,7 +103,9 @@ static vt_status analyze_tau(const vt_an_series *s, const vt_an_options *o, vt_a
     for (size_t i = 0; i < d->n_intervals; i++) {
         vt_an_interval *iv = &d->intervals[i];
         iv->t_launch = s->t[d->compact_index[i]];
-        iv->tau = s->t[d->compact_index[i + 1]] - iv->t_launch;
+        /* counted in samples, so equal intervals are equal numbers (t differences would
+         * carry the rounding of the printed t column and could straddle a bin edge) */
+        iv->tau = (double)(d->compact_index[i + 1] - d->compact_index[i]) / fs;
         iv->R_launch = s->R[d->min_index[i]];
         iv->kept = vt_an_cutoff_keep(iv->R_launch, d->R_min, d->R_max, o->cutoff, o->cutoff_rule);
         if (iv->kept)
