@@ -86,7 +86,7 @@ typedef struct vt_an_series {
 
 /* Read dir/series.csv and dir/run.json. Errors name the file, the line and the reason. */
 vt_status vt_an_series_read_dir(const char *dir, vt_an_series **out, vt_err *err);
-/* The same from explicit paths (run_json may be NULL when freq and spc are given instead). */
+/* The same from explicit paths. */
 vt_status vt_an_series_read(const char *series_csv, const char *run_json, vt_an_series **out,
                             vt_err *err);
 /* Wrap arrays (copied) as a series: n >= 4 * samples_per_cycle, t strictly increasing, finite. */
@@ -119,7 +119,8 @@ typedef struct vt_an_data {
     size_t *compact_index;/* sample where the pile became compact (tau is measured between these) */
     size_t n_intervals;
     vt_an_interval *intervals;
-    /* D(tau): n_bins bins of width bin_width over [tau_min, tau_max] (0 bins when none kept) */
+    /* D(tau): n_bins bins of width bin_width over [tau_min, tau_max] (0 bins when no kept tau,
+     * or all kept tau are equal) */
     size_t n_bins;
     double tau_min, tau_max, bin_width;
     double *bin_center, *D;
@@ -130,7 +131,8 @@ typedef struct vt_an_ctx vt_an_ctx;
 vt_status vt_an_ctx_create(vt_an_ctx **ctx, vt_err *err);
 void vt_an_ctx_free(vt_an_ctx *ctx);
 
-/* Analyse a series in memory. *out (freed with vt_an_data_free) borrows s->t and s->R. */
+/* Analyse a series in memory (ctx may be NULL: a plan is made for this call). *out (freed with
+ * vt_an_data_free) borrows s->t and s->R. */
 vt_status vt_an_analyze_series(vt_an_ctx *ctx, const vt_an_series *s, const vt_an_options *o,
                                vt_an_data **out, vt_err *err);
 void vt_an_data_free(vt_an_data *d);
