@@ -83,4 +83,31 @@ static inline double vt_sim_contact_truncate_shear(double ks, double ds, double 
     return ds;
 }
 
+/* The whole law for one contact at a given geometry and shear displacement, in the fixed order
+ * geometry → normal (eq. 1) → Coulomb limit → tangential (eq. 2): the force on i in the lab frame
+ * and the torques on i and j. *ds is updated for the truncated variant. */
+typedef struct vt_sim_contact_force {
+    double fn, fs;           /* normal (along n̂) and shear (along t̂) force on i, dyn */
+    double fx, fy;           /* force on i, dyn (j receives the opposite) */
+    double torque_i, torque_j; /* dyn cm, counter-clockwise positive */
+} vt_sim_contact_force;
+
+static inline void vt_sim_contact_law(const vt_sim_contact_geom *g, double kn, double ks,
+                                      double gamma, double mu, int truncate, double ai, double aj,
+                                      double *ds, vt_sim_contact_force *out)
+{
+    double fn = vt_sim_contact_normal_elastic(kn, g->overlap) +
+                vt_sim_contact_normal_damping(gamma, g->me, g->vn);
+    double lim = vt_sim_contact_coulomb_limit(mu, fn);
+    if (truncate)
+        *ds = vt_sim_contact_truncate_shear(ks, *ds, lim);
+    double fs = vt_sim_contact_tangential(ks, *ds, lim);
+    out->fn = fn;
+    out->fs = fs;
+    out->fx = fn * g->nx - fs * g->ny;
+    out->fy = fn * g->ny + fs * g->nx;
+    out->torque_i = -ai * fs;
+    out->torque_j = -aj * fs;
+}
+
 #endif

@@ -133,6 +133,12 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->box_h = p->box_height;
     s->shear_truncate = p->shear == VT_SIM_SHEAR_TRUNCATE;
     s->walls_on = 1;
+    /* The drive starts a quarter cycle before t = 0, at the plate's lowest point where its
+     * velocity is zero, so the resting pile is not kicked by a jump of the plate velocity. */
+    long sps;
+    vt_sim_effective_dt(p, &sps);
+    s->step0 = -(long)llround(0.25 * (double)(sps * p->samples_per_cycle));
+    s->y_rest = s->A * sin(s->omega * (double)s->step0 * s->dt);
     s->half_gdt = 0.5 * s->dt * s->damp;
     s->inv_1h = 1.0 / (1.0 + s->half_gdt);
     /* Skin: a list radius a fraction of a radius beyond contact; rebuilt when a disk moved half of it. */
@@ -173,10 +179,8 @@ void vt_sim_set_disk(vt_sim *s, int i, double x, double y, double vx, double vy,
 void vt_sim_set_drive(vt_sim *s, int on)
 {
     s->drive_on = on;
-    if (on) {
-        s->t = 0;
-        s->step = 0;
-    }
+    s->step = 0;
+    s->t = on ? (double)s->step0 * s->dt : 0.0;
     s->forces_valid = 0;
 }
 
@@ -186,10 +190,11 @@ void vt_sim_set_walls(vt_sim *s, int on)
     s->forces_valid = 0;
 }
 
+/* Bottom plate position and velocity: A sin(2πft) on the drive clock, at rest at y_rest before. */
 static void plate_state(const vt_sim *s, double t, double *yp, double *vp)
 {
     if (!s->drive_on) {
-        *yp = 0;
+        *yp = s->y_rest;
         *vp = 0;
         return;
     }
@@ -390,6 +395,8 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
                         continue;
                 }
                 contacts += g.overlap > 0;
+                if (g.overlap > s->max_sink * ai)
+                    s->max_sink = g.overlap / ai;
                 /* n̂ = (0, side), t̂ = (−side, 0). */
                 fx[i] += -side * cf.ft;
                 fy[i] += side * cf.fn;
@@ -467,7 +474,7 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     }
     s->step++;
     /* A product, not a running sum, so sample times stay exact over 10⁶ steps. */
-    s->t = s->drive_on ? (double)s->step * dt : 0.0;
+    s->t = s->drive_on ? (double)(s->step + s->step0) * dt : 0.0;
     if ((st = compute_forces(s, err)) != VT_OK)
         return st;
     for (int i = 0; i < n; i++) {
@@ -491,9 +498,13 @@ void vt_sim_get_view(const vt_sim *s, vt_sim_view *v)
     v->mass = s->m;
     v->t = s->t;
     v->step = s->step;
+    v->clock_step = s->step + s->step0;
     plate_state(s, s->t, &v->plate_y, &v->plate_v);
     v->dt = s->dt;
     v->contacts = s->contacts;
+    v->max_sink = s->max_sink;
+    v->neighbor_builds = s->rebuilds;
+    v->neighbor_candidates = s->candidates;
 }
 
 void vt_sim_observables(const vt_sim *s, double *Y, double *R, double *kinetic)

@@ -47,12 +47,16 @@ struct vt_sim {
     double half_gdt, inv_1h; /* γ dt / 2 and 1 / (1 + γ dt / 2) for the implicit dashpot */
     int shear_truncate;
     /* time */
-    double t;              /* since the drive started, s */
-    long step;
+    double t;              /* drive clock, s: plate at A sin(2πft); 0 while resting */
+    long step;             /* steps since the drive started (or since creation while resting) */
+    long step0;            /* drive clock step at which the drive starts (−steps per cycle / 4) */
+    double y_rest;         /* plate height before the drive starts, cm (= A sin(2πf t_start)) */
     int drive_on, walls_on;
     int forces_valid;      /* fx, fy, tq hold the forces of the current state */
     int contacts;          /* contacts with positive overlap after the last step */
     long rebuilds;         /* neighbour-list builds so far */
+    long candidates;       /* pairs examined by all builds (O(N) per build in any box) */
+    double max_sink;       /* deepest plate overlap seen, as a fraction of the disk's radius */
 };
 
 vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err);

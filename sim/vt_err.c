@@ -38,7 +38,7 @@ void vt_err_prefix(vt_err *err, const char *fmt, ...)
     va_end(ap);
     char old[sizeof err->msg];
     memcpy(old, err->msg, sizeof old);
-    snprintf(err->msg, sizeof err->msg, "%s%s", head, old);
+    snprintf(err->msg, sizeof err->msg, "%.511s%.511s", head, old);
 }
 
 void vt_err_clear(vt_err *err)

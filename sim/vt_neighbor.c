@@ -55,6 +55,7 @@ static int grow_int(int **p, int need, int *cap)
 
 static int add_candidate(vt_sim *s, int *count, int p, int q)
 {
+    s->candidates++;
     int i = p < q ? p : q, j = p < q ? q : p;
     double dx = wrap_dx(s->x[i] - s->x[j], s->width), dy = s->y[i] - s->y[j];
     double reach = s->a[i] + s->a[j] + s->skin;

@@ -169,22 +169,25 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
             goto done;
         if ((st = vt_sim_frame_alloc(&fr, (uint32_t)n, err)) != VT_OK)
             goto done;
-        frame_start = p->frames_all ? 0 : transient_steps;
+        frame_start = p->frames_all ? s->step0 : transient_steps;
         frame_step = frame_start;
     }
 
     vt_sim_set_drive(s, 1);
-    long report_every = total_steps / 200 > 0 ? total_steps / 200 : 1;
+    s->max_sink = 0; /* report the driven run only */
+    long report_every = (total_steps - s->step0) / 200 > 0 ? (total_steps - s->step0) / 200 : 1;
+    const long driven_steps = total_steps - s->step0;
     for (long k = 0;; k++) {
-        /* k steps done: the state is at t = k dt. */
-        if (f.fw && k == frame_step) {
+        /* k steps done since the drive started; the drive clock is at step c, t = c dt. */
+        const long c = k + s->step0;
+        if (f.fw && c == frame_step) {
             if ((st = put_frame(s, f.fw, &fr, err)) != VT_OK)
                 goto done;
             frame_k++;
             frame_step = frame_start + (long)llround((double)frame_k * (double)steps_per_cycle /
                                                      (double)p->frames_per_cycle);
         }
-        if (k >= transient_steps && k < total_steps && k % steps_per_sample == 0) {
+        if (c >= transient_steps && c < total_steps && c % steps_per_sample == 0) {
             double Y, R, KE;
             vt_sim_observables(s, &Y, &R, &KE);
             vt_sim_view v;
@@ -195,7 +198,7 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
                 goto done;
             }
         }
-        if (k == total_steps)
+        if (c == total_steps)
             break;
         if ((st = vt_sim_step(s, err)) != VT_OK)
             goto done;
@@ -205,8 +208,8 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
                 goto done;
             }
             if (hooks->progress) {
-                const char *phase = k + 1 < transient_steps ? "transient" : "measure";
-                hooks->progress(hooks->user, phase, (double)(k + 1), (double)total_steps);
+                const char *phase = c + 1 < transient_steps ? "transient" : "measure";
+                hooks->progress(hooks->user, phase, (double)(k + 1), (double)driven_steps);
             }
         }
     }
@@ -231,11 +234,14 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
                             .amplitude = s->A,
                             .settle_time = t_settle,
                             .settled = settled,
-                            .steps = total_steps,
+                            .steps = total_steps - s->step0,
                             .frames = p->frames_per_cycle > 0 ? frame_k : 0,
                             .wall_seconds = wall,
                             .radius = s->a,
-                            .rebuilds = s->rebuilds};
+                            .rebuilds = s->rebuilds,
+                            .candidates = s->candidates,
+                            .max_sink = s->max_sink,
+                            .drive_start = (double)s->step0 * s->dt};
     if ((st = vt_sim_runinfo_write(f.json_tmp, p, &info, err)) != VT_OK)
         goto done;
     /* Data first, run.json last: a directory with run.json holds a complete run. */

@@ -80,7 +80,13 @@ vt_status vt_sim_runinfo_write(const char *path, const vt_sim_params *p, const v
     bad |= put_real(o, "settle_speed", p->settle_speed);
     bad |= json_object_set_new(o, "steps", json_integer(info->steps));
     bad |= json_object_set_new(o, "neighbor_rebuilds", json_integer(info->rebuilds));
-    bad |= json_object_set_new(o, "time_origin", json_string("t = 0 when the vibration starts"));
+    bad |= put_real(o, "neighbor_candidates_per_disk_build",
+                    info->rebuilds > 0 ? (double)info->candidates / info->rebuilds / info->n : 0);
+    bad |= put_real(o, "max_plate_overlap_over_radius", info->max_sink);
+    bad |= json_object_set_new(o, "time_origin",
+                               json_string("plate y = A sin(2 pi f t); the drive starts at rest "
+                                           "at the lowest point, t = -T/4"));
+    bad |= put_real(o, "drive_start", info->drive_start);
     bad |= put_real(o, "wall_seconds", info->wall_seconds);
     bad |= put_real(o, "particle_steps_per_second",
                     info->wall_seconds > 0

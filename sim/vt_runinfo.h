@@ -17,6 +17,9 @@ typedef struct vt_sim_runinfo {
     double wall_seconds; /* wall-clock time of the run */
     const double *radius;/* [n] radii (for their statistics) */
     long rebuilds;       /* neighbour-list builds */
+    long candidates;     /* pairs examined by the builds */
+    double max_sink;     /* deepest plate overlap / radius over the driven run */
+    double drive_start;  /* drive clock when the plate starts moving, s (−T/4) */
 } vt_sim_runinfo;
 
 /* Write run.json to path (jansson, keys sorted for stable bytes apart from wall_seconds). */

@@ -33,7 +33,7 @@ static vt_status draw_radii(const vt_sim_params *p, gsl_rng *rng, int n, double 
 static void place_column(vt_sim *s, gsl_rng *rng)
 {
     const double gap = 0.05 * s->p.radius_mean;
-    double row_y = 0.0; /* bottom of the current row, above the plate surface at 0 */
+    double row_y = s->y_rest; /* bottom of the current row, above the resting plate */
     double cursor = 0.0, row_h = 0.0;
     int row_first = 0;
     for (int i = 0; i < s->n; i++) {
@@ -83,7 +83,7 @@ vt_status vt_sim_create(vt_sim **out, const vt_sim_params *p, vt_err *err)
 
 vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err)
 {
-    /* The plate rests at 0; settled when every disk is slower than settle_speed, checked every
+    /* The plate rests at y_rest; settled when every disk is slower than settle_speed, checked every
      * 10 ms after at least 0.2 s (so a disk placed at rest does not count as settled at once). */
     vt_sim_set_drive(s, 0);
     const long check = (long)ceil(0.01 / s->dt);

@@ -81,7 +81,8 @@ vt_status vt_sim_create_with_radii(vt_sim **s, const vt_sim_params *p, int n, co
 void vt_sim_free(vt_sim *s);
 
 void vt_sim_set_disk(vt_sim *s, int i, double x, double y, double vx, double vy, double omega);
-/* Plate motion: 0 = plate at rest (settling), 1 = oscillating with time since the drive started. */
+/* Plate motion. 0: at rest at A sin(2πf t_start) (settling). 1: y = A sin(2πft) from t_start on,
+ * t_start = −T/4 (rounded to a step): the drive begins at the plate's lowest point, at rest. */
 void vt_sim_set_drive(vt_sim *s, int on);
 /* Remove the plates (free-space experiments such as a pair collision). */
 void vt_sim_set_walls(vt_sim *s, int on);
@@ -94,12 +95,17 @@ vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err);
 typedef struct vt_sim_view {
     int n;
     const double *x, *y, *vx, *vy, *theta, *omega, *radius, *mass;
-    double t;          /* time since the drive started (0 before), s */
+    double t;          /* drive clock (plate at A sin 2πft), s; 0 before the drive starts */
     long step;         /* steps since the drive started */
+    long clock_step;   /* t / dt (negative during the first quarter cycle of the drive) */
     double plate_y;    /* bottom plate position, cm */
     double plate_v;    /* bottom plate velocity, cm/s */
     double dt;         /* step used, s */
     int contacts;      /* disk-disk plus disk-plate contacts with positive overlap */
+    double max_sink;   /* deepest plate overlap so far as a fraction of that disk's radius
+                          (> 1: a centre went below the plate surface) */
+    long neighbor_builds;     /* neighbour-list builds so far */
+    long neighbor_candidates; /* pairs the builds examined */
 } vt_sim_view;
 
 void vt_sim_get_view(const vt_sim *s, vt_sim_view *v);

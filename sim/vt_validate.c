@@ -12,6 +12,7 @@ vt_status vt_sim_validate_collision(const vt_sim_params *base, double ai, double
 {
     vt_sim_params p = *base;
     p.gravity = 0;
+    p.gamma = 0; /* a plate at rest at y = 0 */
     p.radius_sd = 0;
     p.radius_mean = ai > aj ? ai : aj;
     p.n_particles = aj > 0 ? 2 : 1;
@@ -139,7 +140,7 @@ vt_status vt_sim_validate_bounce_engine(const vt_sim_params *base, double a, int
     vt_sim_set_drive(s, 1);
     double T = 1.0 / p.freq;
     bounce_track b = {.omega = 2 * M_PI * p.freq, .t_begin = skip * T};
-    long steps = (long)ceil((skip + measure) * T / s->dt);
+    long steps = (long)ceil(((skip + measure) * T - (double)s->step0 * s->dt) / s->dt);
     for (long k = 0; k < steps; k++) {
         if ((st = vt_sim_step(s, err)) != VT_OK) {
             vt_sim_free(s);
@@ -178,11 +179,16 @@ vt_status vt_sim_validate_bounce_reference(const vt_sim_params *base, double a, 
                    .g = base->gravity,
                    .A = vt_sim_amplitude(base),
                    .omega = 2 * M_PI * base->freq};
-    /* Start at rest at the static overlap m g / k_n, as a settled disk, when the drive starts. */
-    double y = a - ob.m * ob.g / ob.kn, v = 0, t = 0;
+    /* Start as the engine does: a quarter cycle before t = 0 with the plate at rest at its lowest
+     * point and the disk resting on it at the static overlap m g / k_n. */
     double T = 1.0 / base->freq;
+    long spc;
+    vt_sim_effective_dt(base, &spc);
+    double dt_engine = vt_sim_effective_dt(base, NULL);
+    double t0 = -(double)llround(0.25 * (double)(spc * base->samples_per_cycle)) * dt_engine;
+    double y = ob.A * sin(ob.omega * t0) + a - ob.m * ob.g / ob.kn, v = 0, t = t0;
     bounce_track b = {.omega = ob.omega, .t_begin = skip * T};
-    long steps = (long)ceil((skip + measure) * T / h);
+    long steps = (long)ceil(((skip + measure) * T - t0) / h);
     for (long k = 0; k < steps; k++) {
         double k1y, k1v, k2y, k2v, k3y, k3v, k4y, k4v;
         one_body_rhs(&ob, t, y, v, &k1y, &k1v);
@@ -191,7 +197,7 @@ vt_status vt_sim_validate_bounce_reference(const vt_sim_params *base, double a, 
         one_body_rhs(&ob, t + h, y + h * k3y, v + h * k3v, &k4y, &k4v);
         y += h / 6.0 * (k1y + 2 * k2y + 2 * k3y + k4y);
         v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
-        t = (double)(k + 1) * h;
+        t = t0 + (double)(k + 1) * h;
         track(&b, t, y - a - ob.A * sin(ob.omega * t));
     }
     return finish(&b, out, err);

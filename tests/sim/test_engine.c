@@ -1,0 +1,199 @@
+/* Engine invariants: momentum in a free oblique collision, energy never rising without drive,
+ * tiny and monodisperse systems, determinism, and an O(N) neighbour search in a wide box. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "vt_engine.h"
+
+/* Work stored in a shear spring whose force is capped at L = μ|F_n|: ½ k_s δs² up to the cap,
+ * then L |δs| − L²/(2 k_s). The truncated law never passes the cap, so this is ½ k_s δs². */
+static double shear_energy(const vt_sim *s, const vt_sim_pair *c)
+{
+    double L = s->mu * fabs(c->fn), d = fabs(c->ds);
+    if (s->ks * d <= L)
+        return 0.5 * s->ks * d * d;
+    return L * d - L * L / (2 * s->ks);
+}
+
+/* Mechanical energy: kinetic (translation + rotation, I = m a²/2), gravity, and the elastic
+ * energy of the contact springs. */
+static double energy(const vt_sim *s)
+{
+    double e = 0;
+    for (int i = 0; i < s->n; i++) {
+        e += 0.5 * s->m[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]);
+        e += 0.25 * s->m[i] * s->a[i] * s->a[i] * s->w[i] * s->w[i];
+        e += s->m[i] * s->g * s->y[i];
+    }
+    for (int i = 0; i < s->n; i++)
+        for (int k = s->nb_start[i]; k < s->nb_start[i + 1]; k++) {
+            const vt_sim_pair *c = &s->nb[k];
+            int j = c->j;
+            double dx = s->x[i] - s->x[j], dy = s->y[i] - s->y[j];
+            if (dx > 0.5 * s->width)
+                dx -= s->width;
+            if (dx < -0.5 * s->width)
+                dx += s->width;
+            double ov = c->sum - sqrt(dx * dx + dy * dy);
+            if (ov > 0)
+                e += 0.5 * s->kn * ov * ov + shear_energy(s, c);
+        }
+    for (int i = 0; i < s->n; i++) {
+        double ov = s->a[i] - s->y[i];
+        if (ov > 0)
+            e += 0.5 * s->kn * ov * ov + shear_energy(s, &s->wall_lo[i]);
+    }
+    return e;
+}
+
+static void momentum_oblique(void)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.gravity = 0;
+    double radii[2] = {0.08, 0.12};
+    vt_sim *s;
+    vt_err err = {0};
+    CHECK(vt_sim_create_with_radii(&s, &p, 2, radii, &err) == VT_OK, "%s", err.msg);
+    vt_sim_set_walls(s, 0);
+    /* Off-centre approach with spin: friction and rotation act during the contact. */
+    vt_sim_set_disk(s, 0, 0.50, 5000.3, 3.0, -12.0, 40.0);
+    vt_sim_set_disk(s, 1, 0.55, 5000.0, -1.0, 4.0, -10.0);
+    double px0 = s->m[0] * s->vx[0] + s->m[1] * s->vx[1];
+    double py0 = s->m[0] * s->vy[0] + s->m[1] * s->vy[1];
+    double scale = s->m[0] * hypot(3, 12) + s->m[1] * hypot(1, 4);
+    int touched = 0;
+    for (int k = 0; k < 20000; k++) {
+        CHECK(vt_sim_step(s, &err) == VT_OK, "%s", err.msg);
+        touched |= s->contacts > 0;
+    }
+    CHECK(touched, "the disks never touched");
+    double px = s->m[0] * s->vx[0] + s->m[1] * s->vx[1];
+    double py = s->m[0] * s->vy[0] + s->m[1] * s->vy[1];
+    CHECK(fabs(px - px0) <= 1e-13 * scale && fabs(py - py0) <= 1e-13 * scale,
+          "momentum changed: (%g, %g) -> (%g, %g)", px0, py0, px, py);
+    CHECK(fabs(s->w[0] - 40.0) > 1e-3, "friction should have changed the spin (%g)", s->w[0]);
+    vt_sim_free(s);
+}
+
+static void energy_settle(vt_sim_shear shear, double mu, const char *name)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.H = 8;
+    p.shear = shear;
+    p.mu = mu;
+    vt_sim *s;
+    vt_err err = {0};
+    CHECK(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    /* Throw the column down with a spin so every force acts. */
+    for (int i = 0; i < s->n; i++) {
+        s->vy[i] = -20.0;
+        s->w[i] = (i % 2 ? 30.0 : -30.0);
+    }
+    vt_sim_set_drive(s, 0);
+    double e0 = energy(s), prev = e0, worst = 0;
+    for (int k = 1; k <= 20000; k++) {
+        CHECK(vt_sim_step(s, &err) == VT_OK, "%s", err.msg);
+        if (k % 100 == 0) {
+            double e = energy(s);
+            if (e - prev > worst)
+                worst = e - prev;
+            prev = e;
+        }
+    }
+    /* Sampled every 10 ms, the energy must never rise (beyond 1e-9 of the energy scale). */
+    CHECK(worst <= 1e-9 * fabs(e0), "%s: energy rose by %g (scale %g)", name, worst, e0);
+    printf("  %s: energy %g -> %g, largest 10-ms rise %g\n", name, e0, prev, worst);
+    vt_sim_free(s);
+}
+
+static void single_disk(void)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.n_particles = 1;
+    p.radius_sd = 0;
+    vt_sim *s;
+    vt_err err = {0};
+    CHECK(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    CHECK(s->n == 1 && s->a[0] == 0.1, "one disk of the mean radius (n %d, a %g)", s->n, s->a[0]);
+    double ts;
+    int settled;
+    CHECK(vt_sim_settle(s, &ts, &settled, &err) == VT_OK && settled, "single disk settles");
+    /* At rest on the plate the overlap balances gravity: k_n δ = m g. */
+    double want = s->a[0] - s->m[0] * 981.0 / 5e4;
+    CHECK_NEAR(s->y[0], want, 1e-6);
+    vt_sim_free(s);
+    /* A monodisperse row of five. */
+    p.n_particles = 5;
+    CHECK(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    CHECK(vt_sim_settle(s, &ts, &settled, &err) == VT_OK, "%s", err.msg);
+    vt_sim_free(s);
+}
+
+static void determinism(void)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.H = 6;
+    p.seed = 7;
+    vt_sim *a, *b;
+    vt_err err = {0};
+    CHECK(vt_sim_create(&a, &p, &err) == VT_OK && vt_sim_create(&b, &p, &err) == VT_OK, "%s",
+          err.msg);
+    vt_sim_set_drive(a, 1);
+    vt_sim_set_drive(b, 1);
+    for (int k = 0; k < 5000; k++) {
+        vt_sim_step(a, &err);
+        vt_sim_step(b, &err);
+    }
+    size_t bytes = (size_t)a->n * sizeof(double);
+    CHECK(!memcmp(a->x, b->x, bytes) && !memcmp(a->y, b->y, bytes) &&
+              !memcmp(a->w, b->w, bytes),
+          "same seed gave different states");
+    vt_sim_free(b);
+    p.seed = 8;
+    CHECK(vt_sim_create(&b, &p, &err) == VT_OK, "%s", err.msg);
+    CHECK(memcmp(a->a, b->a, bytes) != 0, "another seed should draw other radii");
+    vt_sim_free(a);
+    vt_sim_free(b);
+}
+
+/* Pairs examined per disk per list build, in a box of the given width. */
+static double candidates_per_disk(double width)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.H = 6;
+    p.width = width;
+    vt_sim *s;
+    vt_err err = {0};
+    CHECK(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    vt_sim_set_drive(s, 1);
+    for (int k = 0; k < 3000; k++)
+        CHECK(vt_sim_step(s, &err) == VT_OK, "%s", err.msg);
+    double c = (double)s->candidates / (double)s->rebuilds / s->n;
+    printf("  width %g: %d disks, %.1f candidate pairs per disk per build\n", width, s->n, c);
+    vt_sim_free(s);
+    return c;
+}
+
+int main(void)
+{
+    momentum_oblique();
+    /* Without drive the energy never rises: with the truncated shear law, and with the literal
+     * law when there is no friction. With friction the literal law (δs keeps growing past the
+     * cap) is not passive: when μ|F_n| grows while δs is beyond the cap the spring force grows
+     * without work, and a frictional pile gains up to ~1% of its energy in 10 ms at any dt (see
+     * README, "The model"). */
+    energy_settle(VT_SIM_SHEAR_TRUNCATE, 0.2, "truncate, mu 0.2");
+    energy_settle(VT_SIM_SHEAR_LITERAL, 0.0, "literal, mu 0");
+    single_disk();
+    determinism();
+    /* An all-pairs search would examine N/2 pairs per disk: 150 at width 20, 30 at width 4. */
+    double c4 = candidates_per_disk(4.0), c20 = candidates_per_disk(20.0);
+    CHECK(c20 < 1.5 * c4 && c20 < 20, "neighbour search is not O(N): %g vs %g", c20, c4);
+    return check_done("test_engine");
+}
