@@ -1,1 +1,20 @@
-# tests for sim
+# Engine tests: the contact law by hand, engine invariants, the analytic validation, the CLI.
+foreach(t test_contact test_engine)
+  add_executable(${t} ${t}.c)
+  target_link_libraries(${t} PRIVATE vtsim)
+  add_test(NAME sim_${t} COMMAND ${t})
+endforeach()
+set_tests_properties(sim_test_contact PROPERTIES LABELS "unit")
+set_tests_properties(sim_test_engine PROPERTIES LABELS "unit;physics")
+
+add_test(NAME sim_validate COMMAND vtube validate)
+set_tests_properties(sim_validate PROPERTIES LABELS "physics")
+
+add_test(NAME sim_cli_run COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_run.py $<TARGET_FILE:vtube>)
+set_tests_properties(sim_cli_run PROPERTIES LABELS "cli")
+
+add_test(NAME sim_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.sh $<TARGET_FILE:vtube>)
+set_tests_properties(sim_determinism PROPERTIES LABELS "cli;physics")
+
+add_test(NAME sim_tall_pile COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_tall_pile.py $<TARGET_FILE:vtube>)
+set_tests_properties(sim_tall_pile PROPERTIES LABELS "physics")

@@ -40,7 +40,7 @@ static double energy(const vt_sim *s)
                 e += 0.5 * s->kn * ov * ov + shear_energy(s, c);
         }
     for (int i = 0; i < s->n; i++) {
-        double ov = s->a[i] - s->y[i];
+        double ov = s->a[i] - (s->y[i] - s->y_rest);
         if (ov > 0)
             e += 0.5 * s->kn * ov * ov + shear_energy(s, &s->wall_lo[i]);
     }
@@ -122,8 +122,8 @@ static void single_disk(void)
     double ts;
     int settled;
     CHECK(vt_sim_settle(s, &ts, &settled, &err) == VT_OK && settled, "single disk settles");
-    /* At rest on the plate the overlap balances gravity: k_n δ = m g. */
-    double want = s->a[0] - s->m[0] * 981.0 / 5e4;
+    /* At rest on the plate (at y_rest = -A) the overlap balances gravity: k_n δ = m g. */
+    double want = s->y_rest + s->a[0] - s->m[0] * 981.0 / 5e4;
     CHECK_NEAR(s->y[0], want, 1e-6);
     vt_sim_free(s);
     /* A monodisperse row of five. */
