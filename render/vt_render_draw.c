@@ -245,9 +245,16 @@ static void draw_disks(vt_render_canvas *cv, const vt_sim_frame *f, int s0, int 
             double cx = sc->cell_x0 + (f->x[i] + s * sc->width) * k;
             if (cx + r < clip_x0 || cx - r > clip_x1)
                 continue;
-            /* outline and body as two fills: much cheaper than a stroke */
             double lw = fmax(0.8 * u, 0.07 * r);
             cairo_new_path(cr);
+            if (faded) {
+                /* images are context: one fill each, slightly smaller so touching disks part */
+                cairo_arc(cr, cx, cy, r - 0.5 * lw, 0, 2 * M_PI);
+                set_rgb(cr, c);
+                cairo_fill(cr);
+                continue;
+            }
+            /* outline and body as two fills: much cheaper than a stroke */
             cairo_arc(cr, cx, cy, r, 0, 2 * M_PI);
             set_rgb(cr, edge);
             cairo_fill(cr);
