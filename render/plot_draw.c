@@ -552,7 +552,10 @@ static void draw_legend(draw_ctx *d, const vt_render_plot_panel *pa, double l, d
             cairo_stroke(cr);
             cairo_restore(cr);
         }
-        if (it->kind == PLOT_ERRORBARS && it->e) {
+        int bars = 0;
+        for (size_t j = 0; it->kind == PLOT_ERRORBARS && it->e && j < it->n; j++)
+            bars |= isfinite(it->e[j]) && it->e[j] > 0;
+        if (bars) {
             cairo_save(cr);
             cairo_set_source_rgb(cr, it->st.r, it->st.g, it->st.b);
             cairo_set_line_width(cr, 0.6);
@@ -654,6 +657,15 @@ vt_status vt_render_plot_draw_(vt_render_plot *p, cairo_t *cr, vt_err *err)
     double top = PAD + (panel_has_vline_label(&p->panels[0]) ? fs * 1.2 : 1.0);
     /* The last x label may stick out of the frame by half its width. */
     double right = PAD + (tx->n_major ? 0.5 * measure(&d, tx->label[tx->n_major - 1], 1.0).w : 0);
+    /* Reference-line labels sit outside the right edge. */
+    double hl = 0;
+    for (int i = 0; i < p->n_panels; i++)
+        for (size_t k = 0; k < p->panels[i].n_items; k++)
+            if (p->panels[i].items[k].kind == PLOT_HLINE && p->panels[i].items[k].text)
+                hl = fmax(hl, measure(&d, p->panels[i].items[k].text, 1.0).w);
+    if (hl > 0)
+        right = fmax(right, PAD + 2.0 + hl);
+    right = fmax(right, PAD + p->extra_right);
     const plot_item *img = NULL;
     for (int i = 0; i < p->n_panels; i++)
         if (panel_has_image(&p->panels[i], &img)) {
@@ -757,13 +769,14 @@ vt_status vt_render_plot_draw_(vt_render_plot *p, cairo_t *cr, vt_err *err)
             if (it->kind == PLOT_HLINE) {
                 double py = map(&my, it->pos);
                 if (isfinite(py) && py >= t && py <= b)
-                    show_text(&d, it->text, r - 4.0, py - 1.0, 1.0, 1.0, 0, 1.0);
+                    show_text(&d, it->text, r + 2.0, py + 0.34 * fs, 0.0, -1, 0, 1.0);
             } else if (it->kind == PLOT_VLINE) {
                 double px = map(&mx, it->pos);
                 if (!isfinite(px) || px < l || px > r)
                     continue;
+                double sh = it->ax < 0.25 ? 1.0 : it->ax > 0.75 ? -1.0 : 0.0;
                 if (i == 0)
-                    show_text(&d, it->text, px, t - 1.5, 0.5, 1.0, 0, 1.0);
+                    show_text(&d, it->text, px + sh, t - 1.5, it->ax, 1.0, 0, 1.0);
                 else
                     show_text(&d, it->text, px + 2.0, t + 2.0, 0.0, 0.0, 0, 1.0);
             } else if (it->kind == PLOT_TEXT) {

@@ -257,15 +257,22 @@ vt_status vt_render_plot_hline(vt_render_plot_panel *pa, double y, vt_render_plo
 }
 
 vt_status vt_render_plot_vline(vt_render_plot_panel *pa, double x, vt_render_plot_style st,
-                               const char *label, vt_err *err)
+                               const char *label, double label_ax, vt_err *err)
 {
     plot_item *it = NULL;
     vt_status s = add_text_item(pa, PLOT_VLINE, label, &it, err);
     if (s == VT_OK) {
         it->pos = x;
         it->st = st;
+        it->ax = label_ax;
     }
     return s;
+}
+
+void vt_render_plot_right_margin(vt_render_plot *p, double pt)
+{
+    if (pt >= 0)
+        p->extra_right = pt;
 }
 
 vt_status vt_render_plot_text(vt_render_plot_panel *pa, double x, double y, double ax, double ay,

@@ -60,6 +60,7 @@ struct vt_render_plot {
     plot_axis x;
     int n_panels;
     vt_render_plot_panel panels[PLOT_MAX_PANELS];
+    double extra_right;         /* space asked for beyond the right edge, pt (0) */
     double left, right;         /* plotting area, filled while drawing (pt) */
 };
 

@@ -120,13 +120,17 @@ vt_status vt_render_plot_line(vt_render_plot_panel *pa, size_t n, const double *
 vt_status vt_render_plot_errorbars(vt_render_plot_panel *pa, size_t n, const double *x,
                                    const double *y, const double *yerr, vt_render_plot_style st,
                                    const char *legend, vt_err *err);
-/* A horizontal reference line at y with an optional label at the right end, inside the panel. */
+/* A horizontal reference line at y with an optional label just outside the right edge (the
+ * right margin grows to hold it). */
 vt_status vt_render_plot_hline(vt_render_plot_panel *pa, double y, vt_render_plot_style st,
                                const char *label, vt_err *err);
 /* A vertical reference line at x; its label sits above the top panel (outside) when the panel
- * is the top one, else inside at the top. */
+ * is the top one, else inside at the top; label_ax is the point of the label's width placed at
+ * the line (0.5 centred, 1 ending at it, 0 starting at it). */
 vt_status vt_render_plot_vline(vt_render_plot_panel *pa, double x, vt_render_plot_style st,
-                               const char *label, vt_err *err);
+                               const char *label, double label_ax, vt_err *err);
+/* Extra space on the right of the plotting area, pt (for text placed beyond the x range). */
+void vt_render_plot_right_margin(vt_render_plot *p, double pt);
 /* Text at data coordinates (x, y); (ax, ay) in 0..1 is the point of the text's box placed there
  * (0,0 = left top, 0.5,0.5 = centre). */
 vt_status vt_render_plot_text(vt_render_plot_panel *pa, double x, double y, double ax, double ay,

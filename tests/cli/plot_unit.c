@@ -139,7 +139,7 @@ static int demo(const char *base)
     vt_render_plot_hline(b, 1, ref, "<i>T</i>", &err);
     vt_render_plot_hline(b, 2, ref, "2<i>T</i>", &err);
     vt_render_plot_hline(b, 3, ref, "3<i>T</i>", &err);
-    vt_render_plot_vline(a, 12, ref, "<i>f</i><sub>0</sub>/2", &err);
+    vt_render_plot_vline(a, 12, ref, "<i>f</i><sub>0</sub>/2", 0.5, &err);
     for (int i = 0; i < 30; i++)
         y[i] = 1.2 + 0.05 * i;
     s1.marker = VT_RENDER_PLOT_MARKER_TRIANGLE;
