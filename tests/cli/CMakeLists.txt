@@ -3,3 +3,14 @@ add_executable(vt_plot_unit plot_unit.c)
 target_link_libraries(vt_plot_unit PRIVATE vtrender)
 add_test(NAME plot_ticks_font COMMAND vt_plot_unit)
 set_tests_properties(plot_ticks_font PROPERTIES LABELS "unit")
+foreach(case list resume errors bytes)
+  add_test(NAME figure_${case}
+           COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:vtube> ${case})
+  set_tests_properties(figure_${case} PROPERTIES LABELS "cli" TIMEOUT 120)
+endforeach()
+# fig1 from a short sweep against the committed reference (regenerate: test_figures.py VTUBE
+# image tests/reference --regenerate, then look at it).
+add_test(NAME figure_image_fig1
+         COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:vtube> image
+                 ${VT_TEST_SOURCE_DIR}/reference)
+set_tests_properties(figure_image_fig1 PROPERTIES LABELS "image" TIMEOUT 120)

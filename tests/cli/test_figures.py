@@ -1,0 +1,289 @@
+#!/usr/bin/python3
+"""CLI tests of `vtube sweep` and `vtube figure`.
+
+usage: test_figures.py VTUBE CASE [REFERENCE_DIR] [--regenerate]
+
+Cases:
+  list     sweep --list ids against an independent enumeration of the grid
+  resume   a small real sweep: summary rows equal each run's analysis.json, summary_points
+           mean and s.d. over seeds equal numpy's, a rerun redoes nothing, a deleted
+           analysis.json redoes that run only, a stale temporary directory is removed
+  errors   unknown figure name (exit 2, the list), missing runs (named, with the sweep
+           command), malformed summary (file:line), bad --H list (exit 2)
+  bytes    figures drawn twice from a hand-made sweep are byte-identical (PDF, SVG, PNG);
+           sizes (3.4 in at 300 dpi), fixed PDF date, embedded CMU Serif
+  image    fig1 from a short real sweep against tests/reference/fig1_short.png (vtube imgdiff)
+"""
+import json
+import math
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+VT = None
+
+
+def run(args, ok=(0,), **kw):
+    p = subprocess.run([VT] + args, capture_output=True, text=True, **kw)
+    if p.returncode not in ok:
+        sys.exit("FAIL: vtube %s exited %d\nstdout: %s\nstderr: %s" %
+                 (" ".join(args), p.returncode, p.stdout, p.stderr))
+    return p
+
+
+def check(cond, msg):
+    if not cond:
+        sys.exit("FAIL: " + msg)
+
+
+def fmt(v):
+    return "%g" % v
+
+
+def case_list(tmp):
+    p = run(["sweep", "--list", "--H", "1:3,5", "--gamma", "2,2.5", "--freq", "10",
+             "--seeds", "2", "--seed", "7", "--cycles", "40", "--restitution", "0.8"])
+    want = []
+    for g in (2, 2.5):
+        for h in (1, 2, 3, 5):
+            for s in (7, 8):  # seed = base + k - 1
+                want.append("H%d_G%s_f10_s%d_c40_e0.8" % (h, fmt(g), s))
+    got = p.stdout.split()
+    check(got == want, "ids %s, expected %s" % (got, want))
+    # Defaults give the bare id; a step range expands with its end included.
+    p = run(["sweep", "--list", "--H", "2:6:2", "--gamma", "2:3:0.5"])
+    want = ["H%d_G%s_f10_s1" % (h, fmt(g)) for g in (2, 2.5, 3) for h in (2, 4, 6)]
+    check(p.stdout.split() == want, "range ids %s, expected %s" % (p.stdout.split(), want))
+    print("list: ok")
+
+
+def read_csv(path):
+    with open(path) as f:
+        lines = f.read().strip().split("\n")
+    head = lines[0].split(",")
+    return [dict(zip(head, l.split(","))) for l in lines[1:]]
+
+
+def num(s):
+    return float("nan") if s == "nan" else float(s)
+
+
+def same(a, b, rel=1e-9):
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    return abs(a - b) <= rel * max(1.0, abs(b))
+
+
+def jnum(v):
+    return float("nan") if v is None else float(v)
+
+
+def case_resume(tmp):
+    sw = os.path.join(tmp, "sw")
+    args = ["sweep", "-o", sw, "--H", "1,3", "--seeds", "3", "--cycles", "12", "-j", "2"]
+    run(args)
+    runs = os.path.join(sw, "runs")
+    ids = sorted(os.listdir(runs))
+    want = sorted("H%d_G2_f10_s%d_c12" % (h, s) for h in (1, 3) for s in (1, 2, 3))
+    check(ids == want, "run directories %s, expected %s" % (ids, want))
+    rows = read_csv(os.path.join(sw, "summary.csv"))
+    check(len(rows) == 6, "%d summary rows, expected 6" % len(rows))
+    # Every row against its run's own files.
+    for r in rows:
+        a = json.load(open(os.path.join(runs, r["id"], "analysis.json")))
+        j = json.load(open(os.path.join(runs, r["id"], "run.json")))
+        check(int(r["H"]) == j["H"] and int(r["N"]) == j["N"] and int(r["seed"]) == j["seed"],
+              "row %s parameters differ from run.json" % r["id"])
+        for col, key in (("share_f0", ("spectrum", "share_f0")),
+                         ("share_f0_2", ("spectrum", "share_f0_2")),
+                         ("peak_freq", ("spectrum", "peak_freq")),
+                         ("tau_mean", ("tau", "mean")), ("Q", ("tau", "Q")),
+                         ("tau_count", ("tau", "count"))):
+            check(same(num(r[col]), jnum(a[key[0]][key[1]])),
+                  "%s: %s = %s, analysis.json says %s" % (r["id"], col, r[col], a[key[0]][key[1]]))
+        check(r["dominant"] == a["spectrum"]["dominant"], "%s: dominant differs" % r["id"])
+    # Sorted by H then seed.
+    check([r["id"] for r in rows] == sorted(want, key=lambda s: (int(s.split("_")[0][1:]),
+                                                                 int(s.split("_")[3][1:]))),
+          "summary order %s" % [r["id"] for r in rows])
+    pts = read_csv(os.path.join(sw, "summary_points.csv"))
+    check(len(pts) == 2, "%d grid points, expected 2" % len(pts))
+    for p in pts:
+        vals = [num(r["share_f0"]) for r in rows if r["H"] == p["H"]]
+        check(int(p["n_seeds"]) == 3, "n_seeds %s" % p["n_seeds"])
+        check(same(num(p["share_f0_mean"]), float(np.mean(vals)), 1e-8) and
+              same(num(p["share_f0_sd"]), float(np.std(vals, ddof=1)), 1e-7),
+              "H=%s share_f0 mean/sd %s/%s, numpy %g/%g" % (p["H"], p["share_f0_mean"],
+                                                           p["share_f0_sd"], np.mean(vals),
+                                                           np.std(vals, ddof=1)))
+    # A rerun keeps everything.
+    mt = {i: os.stat(os.path.join(runs, i, "analysis.json")).st_mtime_ns for i in ids}
+    p = run(args)
+    check("0 new, 6 kept" in p.stdout, "rerun did not keep the runs: %s" % p.stdout)
+    # A run without analysis.json is redone, and only that one; stale temporaries go.
+    os.remove(os.path.join(runs, ids[0], "analysis.json"))
+    os.mkdir(os.path.join(runs, ".tmp-999999999-H9_G2_f10_s1"))
+    p = run(args)
+    check("1 new, 5 kept" in p.stdout, "after deleting one analysis.json: %s" % p.stdout)
+    check(not os.path.exists(os.path.join(runs, ".tmp-999999999-H9_G2_f10_s1")),
+          "stale temporary directory kept")
+    for i in ids[1:]:
+        check(os.stat(os.path.join(runs, i, "analysis.json")).st_mtime_ns == mt[i],
+              "%s was redone" % i)
+    check(os.path.exists(os.path.join(runs, ids[0], "analysis.json")), "%s not redone" % ids[0])
+    # A second sweep adds to the same directory.
+    run(["sweep", "-o", sw, "--H", "2", "--cycles", "12", "-q"])
+    check(len(read_csv(os.path.join(sw, "summary.csv"))) == 7, "second sweep not added")
+    print("resume: ok")
+
+
+def write(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def synthetic_sweep(sw, gammas=(2,), Hs=range(1, 31)):
+    """Hand-made run directories with the files the figures read (not physics)."""
+    runs = os.path.join(sw, "runs")
+    os.makedirs(runs)
+    for g in gammas:
+        for H in Hs:
+            d = os.path.join(runs, "H%d_G%g_f10_s1" % (H, g))
+            os.mkdir(d)
+            write(os.path.join(d, "run.json"), json.dumps({
+                "H": H, "N": 5 * H, "gamma": g, "freq": 10, "seed": 1, "cycles": 200,
+                "transient": 20, "restitution_requested": None, "e_pp": 0.08, "e_pw": 0.00245,
+                "amplitude": 0.497, "radius_drawn": {"mean": 0.1}}))
+            s1 = 0.9 * math.exp(-H / 4.0)
+            s2 = 0.8 * math.exp(-((H - 12) / 3.0) ** 2) + 0.6 * math.exp(-((H - 27) / 4.0) ** 2)
+            s3 = 0.05
+            dom = "1/1" if s1 > 2 * max(s2, s3) else "1/2" if s2 > 2 * max(s1, s3) else "none"
+            tau = 0.1 + 0.1 * (1 - math.exp(-H / 8.0))
+            write(os.path.join(d, "analysis.json"), json.dumps({
+                "spectrum": {"peak_freq": 10 if s1 > s2 else 5, "share_f0": s1, "share_f0_2": s2,
+                             "share_f0_3": s3, "dominant": dom},
+                "tau": {"mean": tau, "mean_over_T": tau * 10, "count": 100, "Q": 10 + 20 * (s1 + s2),
+                        "cutoff": 0.2}}))
+            f = np.arange(0, 50.0001, 0.05)
+            P = 1e-6 + s1 * np.exp(-((f - 10) / 0.1) ** 2) + s2 * np.exp(-((f - 5) / 0.1) ** 2)
+            write(os.path.join(d, "spectrum.csv"),
+                  "f,P\n" + "".join("%.10g,%.10g\n" % (a, b) for a, b in zip(f, P)))
+            c = np.arange(0.05, 0.4, 0.005)
+            D = np.exp(-((c - tau) / 0.02) ** 2)
+            D /= D.sum() * 0.005
+            write(os.path.join(d, "dtau.csv"),
+                  "tau,D\n" + "".join("%.10g,%.10g\n" % (a, b) for a, b in zip(c, D)))
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    check(head[:8] == b"\x89PNG\r\n\x1a\n", "%s is not a PNG" % path)
+    return struct.unpack(">II", head[16:24])
+
+
+def case_bytes(tmp):
+    sw = os.path.join(tmp, "syn")
+    synthetic_sweep(sw)
+    run(["sweep", "-o", sw, "--summary-only", "-q"])
+    outs = []
+    for k in range(2):
+        out = os.path.join(tmp, "out%d" % k)
+        for name in ("fig1", "fig2", "dtau"):
+            run(["figure", name, "--sweep", sw, "-o", out])
+        outs.append(out)
+    for name in ("fig1", "fig2", "dtau"):
+        for ext in ("pdf", "svg", "png"):
+            a = open(os.path.join(outs[0], name + "." + ext), "rb").read()
+            b = open(os.path.join(outs[1], name + "." + ext), "rb").read()
+            check(len(a) > 1000 and a == b, "%s.%s differs between two identical runs" % (name, ext))
+    w, h = png_size(os.path.join(outs[0], "fig1.png"))
+    check(w == round(3.4 * 300), "fig1.png is %d px wide, expected %d (3.4 in at 300 dpi)" %
+          (w, round(3.4 * 300)))
+    pdf = open(os.path.join(outs[0], "fig2.pdf"), "rb").read()
+    check(b"CreationDate (19980223000000Z)" in pdf or b"CreationDate (D:19980223" in pdf,
+          "PDF creation date is not the fixed one")
+    check(b"CMUSerif" in pdf, "PDF does not embed CMU Serif")
+    svg = open(os.path.join(outs[0], "fig2.svg")).read()
+    check('width="244.8pt"' in svg, "SVG width is not 3.4 in")
+    print("bytes: ok")
+
+
+def case_errors(tmp):
+    sw = os.path.join(tmp, "syn")
+    synthetic_sweep(sw, gammas=(2,), Hs=[1, 12, 16, 28])
+    run(["sweep", "-o", sw, "--summary-only", "-q"])
+    p = run(["figure", "nosuch", "--sweep", sw, "-o", tmp], ok=(2,))
+    for n in ("fig1", "fig2", "fig3", "spacetime", "single"):
+        check(n in p.stderr, "unknown name does not list %s: %s" % (n, p.stderr))
+    p = run(["figure", "fig1", "--sweep", sw, "-o", os.path.join(tmp, "o")], ok=(1,))
+    check("H = 8 " in p.stderr and "vtube sweep -o %s --H 1,8,12,16,28 --gamma 2" % sw in p.stderr,
+          "missing run not named: %s" % p.stderr)
+    p = run(["figure", "fig3", "--sweep", sw, "-o", os.path.join(tmp, "o")], ok=(1,))
+    check("H = 1:30 at Gamma = 3" in p.stderr, "missing Gamma = 3 not named: %s" % p.stderr)
+    summ = os.path.join(sw, "summary.csv")
+    lines = open(summ).read().split("\n")
+    lines[2] = lines[2].replace(",1/", ",x/", 1)
+    write(summ, "\n".join(lines))
+    p = run(["figure", "fig1", "--sweep", sw, "-o", os.path.join(tmp, "o")], ok=(1,))
+    check(summ + ":3:" in p.stderr and "dominant" in p.stderr,
+          "malformed summary not located: %s" % p.stderr)
+    p = run(["sweep", "-o", sw, "--H", "3:1"], ok=(2,))
+    check("--H" in p.stderr, "bad --H not reported: %s" % p.stderr)
+    p = run(["figure", "fig1", "--sweep", os.path.join(tmp, "none"), "-o", tmp], ok=(1,))
+    check("summary.csv does not exist" in p.stderr, "no summary: %s" % p.stderr)
+    print("errors: ok")
+
+
+def case_image(tmp, refdir, regenerate):
+    sw = os.path.join(tmp, "short")
+    run(["sweep", "-o", sw, "--H", "1,8,12,16,28", "--cycles", "40", "-q"])
+    out = os.path.join(tmp, "img")
+    run(["figure", "fig1", "--sweep", sw, "-o", out, "--format", "png"])
+    ref = os.path.join(refdir, "fig1_short.png")
+    got = os.path.join(out, "fig1.png")
+    if regenerate:
+        shutil.copyfile(got, ref)
+        print("image: regenerated %s" % ref)
+        return
+    p = subprocess.run([VT, "imgdiff", got, ref, "--tolerance", "8", "--diff",
+                        os.path.join(tmp, "fig1_short.diff.png")], capture_output=True, text=True)
+    if p.returncode != 0:
+        keep = os.path.join(os.getcwd(), "fig1_short.out.png")
+        shutil.copyfile(got, keep)
+        sys.exit("FAIL: fig1 from a short sweep differs from %s (imgdiff exit %d: %s%s); "
+                 "output kept in %s" % (ref, p.returncode, p.stdout, p.stderr, keep))
+    print("image: ok (%s)" % p.stdout.strip())
+
+
+def main():
+    global VT
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    VT = os.path.abspath(sys.argv[1])
+    case = sys.argv[2]
+    tmp = tempfile.mkdtemp(prefix="vt_fig_")
+    try:
+        if case == "list":
+            case_list(tmp)
+        elif case == "resume":
+            case_resume(tmp)
+        elif case == "bytes":
+            case_bytes(tmp)
+        elif case == "errors":
+            case_errors(tmp)
+        elif case == "image":
+            case_image(tmp, sys.argv[3], "--regenerate" in sys.argv)
+        else:
+            sys.exit("unknown case " + case)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
