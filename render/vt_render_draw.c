@@ -410,13 +410,13 @@ static void draw_info(vt_render_canvas *cv, const vt_sim_frame *f)
         phase = 0;
         cyc += 1;
     }
-    double y = b.y + 84 * u, s = 24 * u;
+    double y = b.y + 84 * u, s = 22 * u;
     snprintf(buf, sizeof buf, "<i>t</i> = %.4f s", f->t);
     text(cv, b.x, y, s, 0, INK, 0, 0, buf);
     snprintf(buf, sizeof buf, "cycle %.0f", cyc);
-    text(cv, b.x + 230 * u, y, s, 0, INK, 0, 0, buf);
+    text(cv, b.x + 190 * u, y, s, 0, INK, 0, 0, buf);
     snprintf(buf, sizeof buf, "phase %.0f\xc2\xb0", phase);
-    text(cv, b.x + 400 * u, y, s, 0, INK, 0, 0, buf);
+    text(cv, b.x + 330 * u, y, s, 0, INK, 0, 0, buf);
 }
 
 /* ---- strip chart ---- */

@@ -191,7 +191,7 @@ static void layout(vt_render_scene *sc)
      * most 60% of the available width, and one periodic image of at most a cell's width shows on
      * each side. Every edge is on a whole pixel so clipping stays cheap. */
     double left = m + round(52 * u), top = m + round(22 * u);
-    double avail_w = round(sc->o.chart ? 0.43 * W : 0.62 * W) - left, h = Hpx - m - top;
+    double avail_w = round(sc->o.chart ? 0.43 * W : 0.55 * W) - left, h = Hpx - m - top;
     double ext = sc->y_hi - sc->y_lo;
     double k = h / ext;
     if (k * sc->width > 0.6 * avail_w)

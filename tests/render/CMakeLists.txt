@@ -12,3 +12,11 @@ target_include_directories(vt_test_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vt_test_synth PUBLIC vtsim m)
 add_executable(vt_synth_frames synth_frames.c)
 target_link_libraries(vt_synth_frames PRIVATE vt_test_synth)
+
+# image tests against tests/reference/*.png (scripts/update-references.sh regenerates them)
+add_executable(test_images test_images.c)
+target_link_libraries(test_images PRIVATE vtrender vt_test_synth Threads::Threads)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/images)
+add_test(NAME render.images
+         COMMAND test_images ${VT_TEST_SOURCE_DIR}/reference ${CMAKE_CURRENT_BINARY_DIR}/images)
+set_tests_properties(render.images PROPERTIES LABELS "image" TIMEOUT 60)
