@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Run every sweep the figures need and draw every figure into figures/ (PDF, SVG, PNG).
+# Complete runs are kept, so a second call only draws (and an interrupted one resumes).
+# Environment: BUILD_DIR (build), SWEEP (BUILD_DIR/sweeps/paper), OUT (figures), SEEDS (3),
+#              JOBS (all cores), FORMATS (pdf,svg,png).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${BUILD_DIR:-build}
+VT=${VT:-$BUILD_DIR/cli/vtube}
+SWEEP=${SWEEP:-$BUILD_DIR/sweeps/paper}
+OUT=${OUT:-figures}
+SEEDS=${SEEDS:-3}
+FORMATS=${FORMATS:-pdf,svg,png}
+J=()
+if [ -n "${JOBS:-}" ]; then J=(-j "$JOBS"); fi
+[ -x "$VT" ] || { echo "reproduce-figures: $VT not built (run scripts/setup.sh)" >&2; exit 1; }
+
+t0=$(date +%s)
+step() { echo "reproduce-figures: $*"; "$VT" "$@" "${J[@]}"; }
+# Fig. 1-3, Gamma = 4, 5 and the band shares: H = 1..30 at f = 10 Hz.
+step sweep -o "$SWEEP" -q --H 1:30 --gamma 2,3,4,5 --seeds "$SEEDS"
+# R(t) at three frequencies.
+step sweep -o "$SWEEP" -q --H 12 --freq 20,100 --seeds "$SEEDS"
+# e = 0.8 against the paper's e.
+step sweep -o "$SWEEP" -q --H 1:30 --restitution 0.8 --seeds "$SEEDS"
+# The single particle, finely sampled (one seed: one disk has nothing random but its radius).
+step sweep -o "$SWEEP" -q --particles 1 --gamma 2,3 --samples-per-cycle 1000
+# Frames for the space-time diagram.
+step sweep -o "$SWEEP" -q --H 12 --frames-per-cycle 50 --cycles 20
+echo "reproduce-figures: vtube figure all --sweep $SWEEP -o $OUT"
+"$VT" figure all --sweep "$SWEEP" -o "$OUT" --format "$FORMATS"
+echo "reproduce-figures: figures in $OUT/, runs and summaries in $SWEEP/ ($(( $(date +%s) - t0 )) s)"
