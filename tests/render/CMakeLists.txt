@@ -20,3 +20,13 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/images)
 add_test(NAME render.images
          COMMAND test_images ${VT_TEST_SOURCE_DIR}/reference ${CMAKE_CURRENT_BINARY_DIR}/images)
 set_tests_properties(render.images PROPERTIES LABELS "image" TIMEOUT 60)
+
+# command-line tests (Python drives vtube; vtf.py is an independent reader of frames.vtf)
+foreach(t cli export movie)
+  add_test(NAME render.${t}
+           COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.py $<TARGET_FILE:vtube>
+                   $<TARGET_FILE:vt_synth_frames> ${CMAKE_CURRENT_BINARY_DIR}/${t}_work)
+endforeach()
+set_tests_properties(render.cli PROPERTIES LABELS "cli;image" TIMEOUT 120)
+set_tests_properties(render.export PROPERTIES LABELS "cli" TIMEOUT 60)
+set_tests_properties(render.movie PROPERTIES LABELS "movie" TIMEOUT 120)
