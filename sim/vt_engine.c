@@ -34,7 +34,7 @@ void vt_sim_free(vt_sim *s)
         return;
     double **arrays[] = {&s->x,  &s->y,  &s->vx, &s->vy, &s->w,  &s->th,    &s->fx,
                          &s->fy, &s->tq, &s->gx, &s->gy, &s->gt, &s->px,    &s->py,
-                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb};
+                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb, &s->xw};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(*arrays[k]);
     free(s->wall_lo);
@@ -91,7 +91,7 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     size_t un = (size_t)n;
     double **arrays[] = {&s->x,  &s->y,  &s->vx, &s->vy, &s->w,  &s->th,    &s->fx,
                          &s->fy, &s->tq, &s->gx, &s->gy, &s->gt, &s->px,    &s->py,
-                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb};
+                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb, &s->xw};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         *arrays[k] = xcalloc(un, sizeof(double), &fail);
     s->wall_lo = xcalloc(un, sizeof(vt_sim_pair), &fail);
@@ -141,9 +141,9 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->y_rest = s->A * sin(s->omega * (double)s->step0 * s->dt);
     s->half_gdt = 0.5 * s->dt * s->damp;
     s->inv_1h = 1.0 / (1.0 + s->half_gdt);
-    /* Skin: a list radius a fraction of a radius beyond contact; rebuilt when a disk moved half of it. */
-    s->skin = 0.25 * s->a_max;
-    if (getenv("VT_SKIN")) s->skin = atof(getenv("VT_SKIN")) * s->a_max;
+    /* Skin: the list holds pairs up to one largest radius apart. Measured over skins of 0.25 to
+     * 1.25 a_max, this is the fastest for H = 12 and 28 (lists rebuilt every ~17 steps). */
+    s->skin = s->a_max;
     if (s->width <= 2.0 * (2.0 * s->a_max + s->skin))
         s->skin = 0.5 * (0.5 * s->width - 2.0 * s->a_max);
     const char *what;
@@ -200,15 +200,6 @@ static void plate_state(const vt_sim *s, double t, double *yp, double *vp)
     }
     *yp = s->A * sin(s->omega * t);
     *vp = s->A * s->omega * cos(s->omega * t);
-}
-
-static inline double wrap_dx(double dx, double w)
-{
-    if (dx > 0.5 * w)
-        dx -= w;
-    else if (dx < -0.5 * w)
-        dx += w;
-    return dx;
 }
 
 /* The scalar forces of one contact along n̂ and t̂: at the end of the step (fn, ft) and averaged
@@ -293,11 +284,45 @@ static __attribute__((noinline)) int contact_edge(const vt_sim *s, vt_sim_pair *
     return 1;
 }
 
+/* Disk i against the plate on `side` (+1 bottom, −1 top) at height yp moving with vp. Returns 1
+ * when the disk overlaps the plate at the end of the step. */
+static int wall_contact(vt_sim *s, int i, int side, double yp, double vp)
+{
+    const double ai = s->a[i], dt = s->dt;
+    vt_sim_pair *c = side > 0 ? &s->wall_lo[i] : &s->wall_hi[i];
+    vt_sim_contact_geom g;
+    vt_sim_contact_wall_geom(&g, side, s->y[i], yp, ai, s->px[i], s->py[i], vp, s->pw[i], s->m[i]);
+    double vt_half = -side * s->vx[i] - ai * s->w[i];
+    contact_force cf;
+    if (g.overlap > 0 && c->active) {
+        contact_ongoing(s, c, &g, vt_half, &cf);
+    } else {
+        /* Overlap at the start of the step: undo the disk's and the plate's drift. */
+        double yp0, vp0;
+        plate_state(s, s->t - dt, &yp0, &vp0);
+        if (side < 0)
+            yp0 += s->box_h;
+        double ov_prev = ai - side * ((s->y[i] - dt * s->vy[i]) - yp0);
+        if (!contact_edge(s, c, &g, vt_half, ov_prev, &cf))
+            return 0;
+    }
+    if (g.overlap > s->max_sink * ai)
+        s->max_sink = g.overlap / ai;
+    /* n̂ = (0, side), t̂ = (−side, 0). */
+    s->fx[i] += -side * cf.ft;
+    s->fy[i] += side * cf.fn;
+    s->tq[i] -= ai * cf.ft;
+    s->gx[i] += -side * cf.gt;
+    s->gy[i] += side * cf.gn;
+    s->gt[i] -= ai * cf.gt;
+    return g.overlap > 0;
+}
+
 /* Forces at the current positions; predicted velocities in px, py, pw. */
 static vt_status compute_forces(vt_sim *s, vt_err *err)
 {
     const int n = s->n;
-    const double dt = s->dt, w = s->width;
+    const double dt = s->dt;
     if (vt_sim_neighbor_needs_rebuild(s)) {
         vt_status st = vt_sim_neighbor_build(s, err);
         if (st != VT_OK)
@@ -322,7 +347,7 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
         for (int k = s->nb_start[i]; k < end; k++) {
             vt_sim_pair *c = &s->nb[k];
             const int j = c->j;
-            double dx = wrap_dx(xi - x[j], w), dy = yi - y[j];
+            double dx = xi - x[j] - c->shift, dy = yi - y[j];
             const double sum = c->sum;
             if (dx * dx + dy * dy >= sum * sum && !c->active)
                 continue;
@@ -369,42 +394,13 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
     if (s->walls_on) {
         double ylo, vlo;
         plate_state(s, s->t, &ylo, &vlo);
-        double yhi = ylo + s->box_h;
+        const double yhi = ylo + s->box_h;
         for (int i = 0; i < n; i++) {
-            const double ai = a[i];
-            for (int side = 1; side >= -1; side -= 2) {
-                vt_sim_pair *c = side > 0 ? &s->wall_lo[i] : &s->wall_hi[i];
-                double yp = side > 0 ? ylo : yhi;
-                if (side * (y[i] - yp) >= ai && !c->active)
-                    continue;
-                vt_sim_contact_geom g;
-                vt_sim_contact_wall_geom(&g, side, y[i], yp, ai, px[i], py[i], vlo, pw[i],
-                                         s->m[i]);
-                double vt_half = -side * vx[i] - ai * om[i];
-                contact_force cf;
-                if (g.overlap > 0 && c->active) {
-                    contact_ongoing(s, c, &g, vt_half, &cf);
-                } else {
-                    /* Overlap at the start of the step: undo the disk's and the plate's drift. */
-                    double yp0, vp0;
-                    plate_state(s, s->t - dt, &yp0, &vp0);
-                    if (side < 0)
-                        yp0 += s->box_h;
-                    double ov_prev = ai - side * ((y[i] - dt * vy[i]) - yp0);
-                    if (!contact_edge(s, c, &g, vt_half, ov_prev, &cf))
-                        continue;
-                }
-                contacts += g.overlap > 0;
-                if (g.overlap > s->max_sink * ai)
-                    s->max_sink = g.overlap / ai;
-                /* n̂ = (0, side), t̂ = (−side, 0). */
-                fx[i] += -side * cf.ft;
-                fy[i] += side * cf.fn;
-                tq[i] -= ai * cf.ft;
-                gx[i] += -side * cf.gt;
-                gy[i] += side * cf.gn;
-                gt[i] -= ai * cf.gt;
-            }
+            /* Most disks touch neither plate: two comparisons each. */
+            if (y[i] - ylo < a[i] || s->wall_lo[i].active)
+                contacts += wall_contact(s, i, +1, ylo, vlo);
+            if (yhi - y[i] < a[i] || s->wall_hi[i].active)
+                contacts += wall_contact(s, i, -1, yhi, vlo);
         }
     }
     s->contacts = contacts;
@@ -426,26 +422,19 @@ static vt_status initial_forces(vt_sim *s, vt_err *err)
     return st;
 }
 
-static vt_status check_escape(const vt_sim *s, vt_err *err)
+/* The plates are solid half-spaces that push back a disk at any depth, so a disk has only left
+ * the box when it is absurdly deep: its centre more than a diameter beyond a plate surface
+ * (overlap > 3 a). Tall piles do push small disks below the surface (overlap up to ~2 a at
+ * Γ = 2–3, ~2.8 a at Γ = 5); run.json reports the deepest overlap. */
+static vt_status escape_error(const vt_sim *s, int i, double ylo, vt_err *err)
 {
-    double ylo, vlo;
-    plate_state(s, s->t, &ylo, &vlo);
-    for (int i = 0; i < s->n; i++) {
-        double y = s->y[i];
-        if (!isfinite(y) || !isfinite(s->x[i]) || !isfinite(s->vy[i]))
-            return vt_err_set(err, VT_EPHYSICS, "disk %d has a non-finite state at t = %.6f s",
-                              i, s->t);
-        /* The plates are solid half-spaces that push back a disk at any depth, so a disk has only
-         * left the box when it is absurdly deep: its centre more than a diameter beyond a plate
-         * surface (overlap > 3 a). Tall piles do push small disks below the surface (overlap up
-         * to ~2 a at Γ = 2–3); run.json reports the deepest overlap. */
-        if (s->walls_on && (y + 2 * s->a[i] < ylo || y - 2 * s->a[i] > ylo + s->box_h))
-            return vt_err_set(err, VT_EPHYSICS,
-                              "disk %d (radius %.4g) left the box at t = %.6f s: its centre is at "
-                              "y = %.6g cm, more than a diameter beyond the plate at %.6g cm",
-                              i, s->a[i], s->t, y, ylo);
-    }
-    return VT_OK;
+    if (!isfinite(s->y[i]) || !isfinite(s->x[i]))
+        return vt_err_set(err, VT_EPHYSICS, "disk %d has a non-finite state at t = %.6f s", i,
+                          s->t);
+    return vt_err_set(err, VT_EPHYSICS,
+                      "disk %d (radius %.4g) left the box at t = %.6f s: its centre is at y = "
+                      "%.6g cm, more than a diameter beyond the plate at %.6g cm",
+                      i, s->a[i], s->t, s->y[i], ylo);
 }
 
 vt_status vt_sim_step(vt_sim *s, vt_err *err)
@@ -454,7 +443,8 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     if (!s->forces_valid && (st = initial_forces(s, err)) != VT_OK)
         return st;
     const int n = s->n;
-    const double dt = s->dt, hdt = 0.5 * s->dt, w = s->width;
+    const double dt = s->dt, hdt = 0.5 * s->dt;
+    double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
     for (int i = 0; i < n; i++) {
         double im = s->inv_m[i], ii = s->inv_i[i];
         double vx = s->vx[i] + hdt * s->fx[i] * im;
@@ -467,32 +457,49 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
         s->px[i] = vx + hdt * s->fx[i] * im;
         s->py[i] = vy + hdt * s->fy[i] * im;
         s->pw[i] = om + hdt * s->tq[i] * ii;
-        double x = s->x[i] + dt * vx;
-        if (x >= w)
-            x -= w;
-        else if (x < 0)
-            x += w;
+        double x = s->x[i] + dt * vx, y = s->y[i] + dt * vy;
         s->x[i] = x;
-        s->y[i] += dt * vy;
+        s->y[i] = y;
         s->th[i] += dt * om;
+        /* Bounding box of the displacements since the list was built (vt_neighbor.c). */
+        double dx = x - s->xb[i], dy = y - s->yb[i];
+        lo_x = dx < lo_x ? dx : lo_x;
+        hi_x = dx > hi_x ? dx : hi_x;
+        lo_y = dy < lo_y ? dy : lo_y;
+        hi_y = dy > hi_y ? dy : hi_y;
     }
+    s->disp_diag2 = (hi_x - lo_x) * (hi_x - lo_x) + (hi_y - lo_y) * (hi_y - lo_y);
     s->step++;
     /* A product, not a running sum, so sample times stay exact over 10⁶ steps. */
     s->t = s->drive_on ? (double)(s->step + s->step0) * dt : 0.0;
     if ((st = compute_forces(s, err)) != VT_OK)
         return st;
+    double ylo, vlo;
+    plate_state(s, s->t, &ylo, &vlo);
+    const double yhi = ylo + s->box_h;
+    int escaped = -1;
     for (int i = 0; i < n; i++) {
         s->vx[i] += hdt * s->gx[i] * s->inv_m[i];
         s->vy[i] += hdt * s->gy[i] * s->inv_m[i];
         s->w[i] += hdt * s->gt[i] * s->inv_i[i];
+        /* Written so that a NaN fails it too. */
+        double y = s->y[i], d = 2 * s->a[i];
+        if (!(y + d >= ylo && y - d <= yhi) && escaped < 0)
+            escaped = i;
     }
-    return check_escape(s, err);
+    if (escaped >= 0 && (s->walls_on || !isfinite(s->y[escaped])))
+        return escape_error(s, escaped, ylo, err);
+    return VT_OK;
 }
 
-void vt_sim_get_view(const vt_sim *s, vt_sim_view *v)
+void vt_sim_get_view(vt_sim *s, vt_sim_view *v)
 {
+    for (int i = 0; i < s->n; i++) {
+        double x = fmod(s->x[i], s->width);
+        s->xw[i] = x < 0 ? x + s->width : x;
+    }
     v->n = s->n;
-    v->x = s->x;
+    v->x = s->xw;
     v->y = s->y;
     v->vx = s->vx;
     v->vy = s->vy;

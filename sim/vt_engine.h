@@ -14,13 +14,15 @@ typedef struct vt_sim_pair {
     double vn;    /* normal relative velocity at the last step, cm/s */
     double sum;   /* a_i + a_j, cm (pairs) */
     double me;    /* effective mass m_i m_j / (m_i + m_j), g (pairs) */
+    double shift; /* periodic image: the pair's separation is x_i − x_j − shift (pairs) */
 } vt_sim_pair;
 
 struct vt_sim {
     vt_sim_params p;       /* parameters as given */
     int n;                 /* number of disks */
     /* per disk, structure of arrays */
-    double *x, *y;         /* position, cm (x wrapped into [0, width)) */
+    double *x, *y;         /* position, cm (x unwrapped: periodic images via each pair's shift) */
+    double *xw;            /* x wrapped into [0, width), filled for views */
     double *vx, *vy, *w;   /* velocity (cm/s) and angular velocity (rad/s) */
     double *th;            /* rotation angle, rad */
     double *fx, *fy, *tq;  /* force and torque at the current time (first half-kick) */
@@ -37,6 +39,8 @@ struct vt_sim {
     int *tmp_i, *tmp_j;    /* candidate pairs while building */
     int tmp_cap;
     int nb_stale;          /* positions were set by hand: rebuild before the next forces */
+    double disp_diag2;     /* squared diagonal of the box bounding all displacements since the
+                              last build (updated by the drift) */
     /* cell grid used to build the list */
     int *cell_head, *cell_next;
     int cell_cap;

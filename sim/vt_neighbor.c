@@ -10,32 +10,19 @@
 
 #include "vt_engine.h"
 
-static inline double wrap_dx(double dx, double w)
+/* Nearest-image offset of a separation along the periodic x. */
+static inline double image_shift(double dx, double w)
 {
-    if (dx > 0.5 * w)
-        dx -= w;
-    else if (dx < -0.5 * w)
-        dx += w;
-    return dx;
+    return w * nearbyint(dx / w);
 }
 
 int vt_sim_neighbor_needs_rebuild(const vt_sim *s)
 {
     /* A pair's separation changed by |d_i − d_j| since the build, which is at most the diagonal of
-     * the box bounding all displacements d. Unlisted pairs were a skin apart, so no contact can
-     * start before that diagonal reaches the skin; a pile moving as a whole never triggers it. */
-    if (s->nb_stale || s->rebuilds == 0)
-        return 1;
-    double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
-    for (int i = 0; i < s->n; i++) {
-        double dx = wrap_dx(s->x[i] - s->xb[i], s->width), dy = s->y[i] - s->yb[i];
-        lo_x = dx < lo_x ? dx : lo_x;
-        hi_x = dx > hi_x ? dx : hi_x;
-        lo_y = dy < lo_y ? dy : lo_y;
-        hi_y = dy > hi_y ? dy : hi_y;
-    }
-    double ex = hi_x - lo_x, ey = hi_y - lo_y;
-    return ex * ex + ey * ey >= s->skin * s->skin;
+     * the box bounding all displacements d (tracked by the drift). Unlisted pairs were a skin
+     * apart, so no contact can start before that diagonal reaches the skin; a pile moving as a
+     * whole never triggers a build. */
+    return s->nb_stale || s->rebuilds == 0 || s->disp_diag2 >= s->skin * s->skin;
 }
 
 static int grow_int(int **p, int need, int *cap)
@@ -57,7 +44,8 @@ static int add_candidate(vt_sim *s, int *count, int p, int q)
 {
     s->candidates++;
     int i = p < q ? p : q, j = p < q ? q : p;
-    double dx = wrap_dx(s->x[i] - s->x[j], s->width), dy = s->y[i] - s->y[j];
+    double dx = s->x[i] - s->x[j], dy = s->y[i] - s->y[j];
+    dx -= image_shift(dx, s->width);
     double reach = s->a[i] + s->a[j] + s->skin;
     if (dx * dx + dy * dy >= reach * reach)
         return 0;
@@ -111,7 +99,8 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
     for (int c = 0; c < ncell; c++)
         s->cell_head[c] = -1;
     for (int i = n - 1; i >= 0; i--) {
-        int cx = (int)(s->x[i] / cw);
+        double xm = fmod(s->x[i], w);
+        int cx = (int)((xm < 0 ? xm + w : xm) / cw);
         if (cx >= ncx)
             cx = ncx - 1;
         int cy = (int)((s->y[i] - ymin) / ch);
@@ -177,8 +166,10 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
             int i = s->tmp_i[k];
             int pos = s->nb_start[i]++;
             int j = s->tmp_j[k];
-            s->nb[pos] = (vt_sim_pair){
-                .j = j, .sum = s->a[i] + s->a[j], .me = s->m[i] * s->m[j] / (s->m[i] + s->m[j])};
+            s->nb[pos] = (vt_sim_pair){.j = j,
+                                       .sum = s->a[i] + s->a[j],
+                                       .me = s->m[i] * s->m[j] / (s->m[i] + s->m[j]),
+                                       .shift = image_shift(s->x[i] - s->x[j], w)};
         }
         for (int i = n; i > 0; i--)
             s->nb_start[i] = s->nb_start[i - 1];
@@ -201,7 +192,9 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
             int olen = s->nb_start_old[i + 1] - s->nb_start_old[i];
             for (int a = 0, b = 0; a < len && b < olen;) {
                 if (row[a].j == old[b].j) {
+                    double shift = row[a].shift;
                     row[a] = old[b];
+                    row[a].shift = shift;
                     a++;
                     b++;
                 } else if (row[a].j < old[b].j)
@@ -213,6 +206,7 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
     }
     memcpy(s->xb, s->x, (size_t)n * sizeof *s->x);
     memcpy(s->yb, s->y, (size_t)n * sizeof *s->y);
+    s->disp_diag2 = 0;
     s->nb_stale = 0;
     s->rebuilds++;
     return VT_OK;

@@ -108,7 +108,8 @@ typedef struct vt_sim_view {
     long neighbor_candidates; /* pairs the builds examined */
 } vt_sim_view;
 
-void vt_sim_get_view(const vt_sim *s, vt_sim_view *v);
+/* A view of the current state (x wrapped into [0, width)); valid until the next step. */
+void vt_sim_get_view(vt_sim *s, vt_sim_view *v);
 
 /* Centre-of-mass height Y (particle average, as the paper), dispersion R, kinetic energy. */
 void vt_sim_observables(const vt_sim *s, double *Y, double *R, double *kinetic);

@@ -30,11 +30,7 @@ static double energy(const vt_sim *s)
         for (int k = s->nb_start[i]; k < s->nb_start[i + 1]; k++) {
             const vt_sim_pair *c = &s->nb[k];
             int j = c->j;
-            double dx = s->x[i] - s->x[j], dy = s->y[i] - s->y[j];
-            if (dx > 0.5 * s->width)
-                dx -= s->width;
-            if (dx < -0.5 * s->width)
-                dx += s->width;
+            double dx = s->x[i] - s->x[j] - c->shift, dy = s->y[i] - s->y[j];
             double ov = c->sum - sqrt(dx * dx + dy * dy);
             if (ov > 0)
                 e += 0.5 * s->kn * ov * ov + shear_energy(s, c);
