@@ -412,9 +412,10 @@ int vt_cmd_sweep(int argc, char **argv)
     size_t rows = 0;
     int rc = summarize(out, quiet, &rows);
     if (!quiet)
-        printf("vtube sweep: %zu runs in %s: %zu new, %zu kept, %zu failed; %.1f s on %d "
+        printf("vtube sweep: %zu runs in %s: %zu new, %zu kept, %zu %s; %.1f s on %d "
                "thread%s\n",
-               n_jobs, runs, made, kept, failed, wall, started, started == 1 ? "" : "s");
+               n_jobs, runs, made, kept, failed, interrupted ? "stopped" : "failed", wall,
+               started, started == 1 ? "" : "s");
     free(jl);
     pthread_mutex_destroy(&s.lock);
     pthread_cond_destroy(&s.changed);

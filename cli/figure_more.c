@@ -44,11 +44,12 @@ static int rt(fig_ctx *ctx, const char *name)
     static const int H12[1] = {12};
     const double cycles = 6, start = 100; /* cycles into the measured window */
     vt_render_plot *p;
-    if (vt_render_plot_create(&p, VT_RENDER_PLOT_WIDTH_SINGLE, 3.6, 2, ctx->err))
+    if (vt_render_plot_create(&p, VT_RENDER_PLOT_WIDTH_SINGLE, 3.9, 2, ctx->err))
         return 1;
     vt_render_plot_panel *top = vt_render_plot_panel_at(p, 0), *bot = vt_render_plot_panel_at(p, 1);
     vt_status st = VT_OK;
     int drawn = 0;
+    double ylo = INFINITY, yhi = -INFINITY, rhi = 0;
     for (int k = 0; k < 3 && st == VT_OK; k++) {
         fig_need need = {2, freqs[k], "", H12, 1, 0, NULL, 0};
         fig_point pt;
@@ -80,6 +81,9 @@ static int rt(fig_ctx *ctx, const char *name)
             x[q] = u;
             y[q] = c[1][i] - mean;
             r[q] = c[2][i];
+            ylo = fmin(ylo, y[q]);
+            yhi = fmax(yhi, y[q]);
+            rhi = fmax(rhi, r[q]);
             q++;
         }
         vt_render_plot_style s = vt_render_plot_style_palette(k);
@@ -100,10 +104,15 @@ static int rt(fig_ctx *ctx, const char *name)
     }
     if (st == VT_OK)
         st = vt_render_plot_xaxis(p, 0, cycles, 0, "<i>t</i>/<i>T</i>", ctx->err);
-    if (st == VT_OK)
-        st = vt_render_plot_yaxis(top, NAN, NAN, 0, "<i>Y</i> − ⟨<i>Y</i>⟩ (cm)", ctx->err);
-    if (st == VT_OK)
-        st = vt_render_plot_yaxis(bot, NAN, NAN, 0, "<i>R</i> (cm)", ctx->err);
+    /* Head room for the legend above the curves. */
+    double span = yhi - ylo, lo = ylo - 0.05 * span, hi = yhi + 0.55 * span, rlo = 0,
+           rtop = rhi * 1.3;
+    vt_render_plot_nice_range(&lo, &hi, 0);
+    vt_render_plot_nice_range(&rlo, &rtop, 0);
+    if (st == VT_OK && drawn)
+        st = vt_render_plot_yaxis(top, lo, hi, 0, "<i>Y</i> − ⟨<i>Y</i>⟩ (cm)", ctx->err);
+    if (st == VT_OK && drawn)
+        st = vt_render_plot_yaxis(bot, rlo, rtop, 0, "<i>R</i> (cm)", ctx->err);
     vt_render_plot_legend(top, VT_RENDER_PLOT_UPPER_RIGHT);
     if (st == VT_OK)
         st = vt_render_plot_corner_text(top, VT_RENDER_PLOT_UPPER_LEFT,

@@ -82,7 +82,7 @@ static int fig1(fig_ctx *ctx, const char *name)
         return 1;
     vt_render_plot_panel *pa = vt_render_plot_panel_at(p, 0);
     vt_render_plot_right_margin(p, 36);
-    const double f_hi = 25.0, offset_decades = 4.0;
+    const double f_hi = 25.0, offset_decades = 5.0;
     double ymin = INFINITY, ymax = -INFINITY;
     vt_status st = VT_OK;
     for (int k = 0; k < n && st == VT_OK; k++) {

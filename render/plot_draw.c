@@ -744,6 +744,10 @@ vt_status vt_render_plot_draw_(vt_render_plot *p, cairo_t *cr, vt_err *err)
                 double py = map(&my, tk[i].major[j]);
                 if (!isfinite(py) || py > b + 0.01 || py < t - 0.01)
                     continue;
+                /* Below another panel, a label at the top edge would touch the upper panel's
+                 * bottom label: leave it out. */
+                if (i > 0 && py < t + 0.5 * fs)
+                    continue;
                 /* Centre the digits (cap height about 0.68 em) on the tick. */
                 show_text(&d, tk[i].label[j], l - 3.0, py + 0.34 * fs, 1.0, -1, 0, 1.0);
             }
