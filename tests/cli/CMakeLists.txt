@@ -14,3 +14,7 @@ add_test(NAME figure_image_fig1
          COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py $<TARGET_FILE:vtube> image
                  ${VT_TEST_SOURCE_DIR}/reference)
 set_tests_properties(figure_image_fig1 PROPERTIES LABELS "image" TIMEOUT 120)
+# Under -DVT_SANITIZE, LeakSanitizer would report fontconfig's process-lifetime caches.
+set_tests_properties(plot_ticks_font figure_list figure_resume figure_errors figure_bytes
+                     figure_image_fig1 PROPERTIES
+                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
