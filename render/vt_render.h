@@ -21,7 +21,7 @@
 #define VT_RENDER_FONT "DejaVu Sans"
 
 typedef enum vt_render_color {
-    VT_RENDER_COLOR_LAYER = 0, /* initial layer, a colour-blind-safe categorical cycle (Okabe-Ito) */
+    VT_RENDER_COLOR_LAYER = 0, /* initial layer, in up to 7 bands of consecutive layers (Okabe-Ito) */
     VT_RENDER_COLOR_SPEED = 1, /* |v| on viridis, 0 .. the window's 99th percentile */
     VT_RENDER_COLOR_SPIN = 2   /* ω on a diverging blue-white-orange map, symmetric */
 } vt_render_color;

@@ -215,7 +215,7 @@ static vt_render_rgb disk_color(const vt_render_scene *sc, const vt_sim_frame *f
     case VT_RENDER_COLOR_SPIN:
         return vt_render_palette_diverging(f->omega[i] / sc->spin_max);
     default:
-        return vt_render_palette_layer(sc->layer[i]);
+        return vt_render_palette_layer(vt_render_layer_band(sc, sc->layer[i]));
     }
 }
 
@@ -644,8 +644,9 @@ static void draw_legend(vt_render_canvas *cv)
         }
         break;
     default: {
-        text(cv, b.x, b.y, 16 * u, 0, INK, 0, 0, "Colour: layer when the drive started");
-        uint32_t m = sc->n_layers < VT_RENDER_LAYER_COLORS ? sc->n_layers : VT_RENDER_LAYER_COLORS;
+        text(cv, b.x, b.y, 16 * u, 0, INK, 0, 0,
+             "Colour: layer when the drive started (1 = bottom)");
+        uint32_t m = vt_render_layer_bands(sc);
         double r = 11 * u, x = b.x + r, y = b.y + 34 * u + r;
         for (uint32_t j = 0; j < m; j++) {
             vt_render_rgb c = vt_render_palette_layer(j);
@@ -656,14 +657,20 @@ static void draw_legend(vt_render_canvas *cv)
             cairo_set_line_width(cr, 1.2 * u);
             set_rgb(cr, vt_render_rgb_mix(c, INK, 0.55));
             cairo_stroke(cr);
-            snprintf(buf, sizeof buf, "%u", j + 1);
+            /* the layers of band j: the first and last layer mapped to it */
+            uint32_t lo = UINT32_MAX, hi = 0;
+            for (uint32_t l = 0; l < sc->n_layers; l++)
+                if (vt_render_layer_band(sc, l) == j) {
+                    lo = l < lo ? l : lo;
+                    hi = l;
+                }
+            if (lo == hi)
+                snprintf(buf, sizeof buf, "%u", lo + 1);
+            else
+                snprintf(buf, sizeof buf, "%u\xe2\x80\x93%u", lo + 1, hi + 1);
             text(cv, x, y + r + 4 * u, 13 * u, 0, MUTED, 0.5, 0, buf);
-            x += 2 * r + 12 * u;
+            x += 2 * r + 34 * u;
         }
-        const char *note = sc->n_layers > VT_RENDER_LAYER_COLORS
-                               ? "1 = bottom; the colours repeat every 7 layers upwards"
-                               : "1 = bottom layer";
-        text(cv, x + 6 * u, y, 14 * u, 0, MUTED, 0, 0.5, note);
         break;
     }
     }

@@ -64,7 +64,11 @@ vt_render_rgb vt_render_palette_viridis(double u);   /* u in [0, 1] */
 vt_render_rgb vt_render_palette_diverging(double u); /* u in [-1, 1] */
 vt_render_rgb vt_render_rgb_mix(vt_render_rgb a, vt_render_rgb b, double w); /* (1-w) a + w b */
 double vt_render_rgb_luma(vt_render_rgb c);
-/* Okabe-Ito cycle length used for layers. */
+/* Layers are grouped into at most VT_RENDER_LAYER_COLORS bands of consecutive layers, one
+ * colour each. */
+uint32_t vt_render_layer_bands(const vt_render_scene *sc);
+uint32_t vt_render_layer_band(const vt_render_scene *sc, uint32_t layer);
+/* Okabe-Ito colours available for layer bands. */
 #define VT_RENDER_LAYER_COLORS 7
 
 #endif

@@ -59,3 +59,18 @@ vt_render_rgb vt_render_palette_diverging(double u)
                                     0xfee0b6, 0xfdb863, 0xe08214, 0xb35806};
     return lerp_table(div, 9, 0.5 * (u + 1));
 }
+
+uint32_t vt_render_layer_bands(const vt_render_scene *sc)
+{
+    return sc->n_layers < VT_RENDER_LAYER_COLORS ? (sc->n_layers ? sc->n_layers : 1)
+                                                 : VT_RENDER_LAYER_COLORS;
+}
+
+uint32_t vt_render_layer_band(const vt_render_scene *sc, uint32_t layer)
+{
+    /* consecutive layers share a band so that every band has its own colour: a disordered pile
+     * then shows as strata, and mixing as strata blurring */
+    uint32_t nb = vt_render_layer_bands(sc), nl = sc->n_layers ? sc->n_layers : 1;
+    uint32_t b = (uint32_t)((uint64_t)layer * nb / nl);
+    return b < nb ? b : nb - 1;
+}

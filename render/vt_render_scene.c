@@ -327,14 +327,17 @@ static double frame_time(const vt_sim_frames_reader *r, size_t k, vt_err *err, v
 
 double vt_render_frames_per_cycle(const vt_sim_frames_reader *r, vt_err *err)
 {
-    if (vt_sim_frames_reader_count(r) < 2)
+    size_t n = vt_sim_frames_reader_count(r);
+    if (n < 2)
         return 0;
+    /* from the first and last frames: a recording whose interval is rounded to whole steps
+     * still gives its mean rate */
     vt_status st;
-    double t0 = frame_time(r, 0, err, &st), t1 = frame_time(r, 1, err, &st);
+    double t0 = frame_time(r, 0, err, &st), t1 = frame_time(r, n - 1, err, &st);
     const vt_sim_frames_header *h = vt_sim_frames_reader_header(r);
     if (!(t1 > t0) || !(h->freq > 0))
         return 0;
-    return 1.0 / ((t1 - t0) * h->freq);
+    return (double)(n - 1) / ((t1 - t0) * h->freq);
 }
 
 vt_status vt_render_window(const vt_sim_frames_reader *r, double a, double b, size_t *first,
