@@ -21,6 +21,25 @@ static int fail_missing(fig_ctx *ctx, const char *name)
     return 2;
 }
 
+/* Copy (x, y, e) into (X, Y, E) with a NaN point wherever x jumps by more than 1 (a missing H),
+ * so that lines do not bridge it. Returns the new length (at most 2n). */
+static size_t with_gaps(const double *x, const double *y, const double *e, size_t n, double *X,
+                        double *Y, double *E)
+{
+    size_t q = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (i > 0 && x[i] - x[i - 1] > 1.5) {
+            X[q] = 0.5 * (x[i] + x[i - 1]);
+            Y[q] = NAN;
+            E[q++] = NAN;
+        }
+        X[q] = x[i];
+        Y[q] = y[i];
+        E[q++] = e ? e[i] : NAN;
+    }
+    return q;
+}
+
 static void H_range(int *H, int n)
 {
     for (int i = 0; i < n; i++)
@@ -188,7 +207,9 @@ static vt_status plot_by_mode(vt_render_plot_panel *pa, const fig_point *pts, in
     vt_render_plot_style line = vt_render_plot_style_default();
     line.r = line.g = line.b = 0.6;
     line.line_width = 0.6;
-    vt_status st = vt_render_plot_line(pa, (size_t)n, x, y, line, NULL, err);
+    double X[512], Y[512], E[512];
+    size_t ng = with_gaps(x, y, NULL, (size_t)n, X, Y, E);
+    vt_status st = vt_render_plot_line(pa, ng, X, Y, line, NULL, err);
     for (int m = 0; m < 4 && st == VT_OK; m++) {
         double xm[256], ym[256], em[256];
         size_t k = 0;
@@ -319,15 +340,16 @@ static int shares(fig_ctx *ctx, const char *name)
             s.dash = VT_RENDER_PLOT_SOLID;
             s.line_width = 0.7;
             s.marker_size = 3.2;
-            st = vt_render_plot_errorbars(pa, (size_t)n[g], x, y, e, s, g == 0 ? leg[k] : NULL,
-                                          ctx->err);
+            double X[64], Y[64], E[64];
+            size_t ng = with_gaps(x, y, e, (size_t)n[g], X, Y, E);
+            st = vt_render_plot_errorbars(pa, ng, X, Y, E, s, g == 1 ? leg[k] : NULL, ctx->err);
         }
         char lab[64];
         snprintf(lab, sizeof lab, "(%c)  <i>Γ</i> = %g", 'a' + g, gammas[g]);
         if (st == VT_OK)
             st = vt_render_plot_corner_text(pa, VT_RENDER_PLOT_UPPER_LEFT, lab, ctx->err);
     }
-    vt_render_plot_legend(vt_render_plot_panel_at(p, 0), VT_RENDER_PLOT_UPPER_RIGHT);
+    vt_render_plot_legend(vt_render_plot_panel_at(p, 1), VT_RENDER_PLOT_UPPER_RIGHT);
     if (st) {
         vt_render_plot_free(p);
         return 1;
