@@ -300,3 +300,23 @@ vt_render_plot_style fig_ref_style(void)
     s.dash = VT_RENDER_PLOT_DOTTED;
     return s;
 }
+
+/* Copy (x, y, e) into (X, Y, E) with a NaN point wherever x jumps by more than 1 (a missing H),
+ * so that lines do not bridge it. Returns the new length (at most 2n). */
+size_t fig_with_gaps(const double *x, const double *y, const double *e, size_t n, double *X,
+                        double *Y, double *E)
+{
+    size_t q = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (i > 0 && x[i] - x[i - 1] > 1.5) {
+            X[q] = 0.5 * (x[i] + x[i - 1]);
+            Y[q] = NAN;
+            E[q++] = NAN;
+        }
+        X[q] = x[i];
+        Y[q] = y[i];
+        E[q++] = e ? e[i] : NAN;
+    }
+    return q;
+}
+

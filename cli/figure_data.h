@@ -61,6 +61,11 @@ vt_status fig_run_json_num(const char *run_dir, const char *key, double *out, vt
 /* Write the figure to ctx->outdir/name.* and free it. */
 vt_status fig_write(fig_ctx *ctx, vt_render_plot *p, const char *name);
 
+/* Copy (x, y, e) into (X, Y, E) with a NaN point wherever x jumps by more than 1 (a missing H),
+ * so that lines do not bridge it; e may be NULL (E gets NaN). Returns the length (<= 2n). */
+size_t fig_with_gaps(const double *x, const double *y, const double *e, size_t n, double *X,
+                     double *Y, double *E);
+
 /* Common styles. */
 vt_render_plot_style fig_ref_style(void);   /* thin grey dotted reference line */
 

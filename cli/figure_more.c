@@ -171,9 +171,12 @@ static int restitution(fig_ctx *ctx, const char *name)
         sty.marker = v == 0 ? VT_RENDER_PLOT_MARKER_CIRCLE : VT_RENDER_PLOT_MARKER_SQUARE;
         sty.marker_size = 3.4;
         sty.line_width = 0.6;
-        st = vt_render_plot_errorbars(top, (size_t)n[v], x, q, qe, sty, leg[v], ctx->err);
+        double X[64], Y[64], E[64];
+        size_t ng = fig_with_gaps(x, q, qe, (size_t)n[v], X, Y, E);
+        st = vt_render_plot_errorbars(top, ng, X, Y, E, sty, leg[v], ctx->err);
+        ng = fig_with_gaps(x, s, se, (size_t)n[v], X, Y, E);
         if (st == VT_OK)
-            st = vt_render_plot_errorbars(bot, (size_t)n[v], x, s, se, sty, NULL, ctx->err);
+            st = vt_render_plot_errorbars(bot, ng, X, Y, E, sty, NULL, ctx->err);
     }
     if (st == VT_OK)
         st = vt_render_plot_yaxis(top, 0, qmax > 0 ? qmax * 1.3 : 1, 0,

@@ -21,25 +21,6 @@ static int fail_missing(fig_ctx *ctx, const char *name)
     return 2;
 }
 
-/* Copy (x, y, e) into (X, Y, E) with a NaN point wherever x jumps by more than 1 (a missing H),
- * so that lines do not bridge it. Returns the new length (at most 2n). */
-static size_t with_gaps(const double *x, const double *y, const double *e, size_t n, double *X,
-                        double *Y, double *E)
-{
-    size_t q = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (i > 0 && x[i] - x[i - 1] > 1.5) {
-            X[q] = 0.5 * (x[i] + x[i - 1]);
-            Y[q] = NAN;
-            E[q++] = NAN;
-        }
-        X[q] = x[i];
-        Y[q] = y[i];
-        E[q++] = e ? e[i] : NAN;
-    }
-    return q;
-}
-
 static void H_range(int *H, int n)
 {
     for (int i = 0; i < n; i++)
@@ -208,7 +189,7 @@ static vt_status plot_by_mode(vt_render_plot_panel *pa, const fig_point *pts, in
     line.r = line.g = line.b = 0.6;
     line.line_width = 0.6;
     double X[512], Y[512], E[512];
-    size_t ng = with_gaps(x, y, NULL, (size_t)n, X, Y, E);
+    size_t ng = fig_with_gaps(x, y, NULL, (size_t)n, X, Y, E);
     vt_status st = vt_render_plot_line(pa, ng, X, Y, line, NULL, err);
     for (int m = 0; m < 4 && st == VT_OK; m++) {
         double xm[256], ym[256], em[256];
@@ -246,11 +227,11 @@ static int max_seeds(const fig_point *pts, int n)
     return s;
 }
 
-static int fig_qtau(fig_ctx *ctx, const char *name, double gamma)
+static int fig_qtau(fig_ctx *ctx, const char *name, double gamma, double freq)
 {
     int H[30];
     H_range(H, 30);
-    fig_need need = {gamma, 10, "", H, 30, 0, NULL, 0};
+    fig_need need = {gamma, freq, "", H, 30, 0, NULL, 0};
     fig_point pts[30];
     int n;
     if (fig_select(ctx, &need, pts, &n) && fail_missing(ctx, name))
@@ -264,20 +245,20 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma)
     vt_status st = vt_render_plot_xaxis(p, 0, 31, 0, "<i>H</i>", ctx->err);
     double qmax = max_finite(pts, n, VT_AN_SUM_Q);
     double tmax = max_finite(pts, n, VT_AN_SUM_TAU_MEAN);
-    double qhi = qmax > 0 ? qmax * 1.35 : 1, thi = fmax(0.35, tmax * 1.12);
+    const double T = 1.0 / freq;
+    double qhi = qmax > 0 ? qmax * 1.35 : 1, thi = fmax(3.5 * T, tmax * 1.12);
     if (st == VT_OK)
         st = vt_render_plot_yaxis(top, 0, qhi, 0, "<i>Q</i> (s<sup>\u22121</sup>)", ctx->err);
     if (st == VT_OK)
         st = vt_render_plot_yaxis(bot, 0, thi, 0, "<i>τ̄</i> (s)", ctx->err);
     vt_render_plot_style ref = fig_ref_style();
-    const double T = 0.1;
     if (st == VT_OK)
         st = vt_render_plot_hline(bot, T, ref, "<i>T</i>", ctx->err);
     if (st == VT_OK)
         st = vt_render_plot_hline(bot, 2 * T, ref, "2<i>T</i>", ctx->err);
     if (st == VT_OK)
         st = vt_render_plot_hline(bot, 3 * T, ref, "3<i>T</i>", ctx->err);
-    if (st == VT_OK && thi > 0.4)
+    if (st == VT_OK && thi > 4 * T)
         st = vt_render_plot_hline(bot, 4 * T, ref, "4<i>T</i>", ctx->err);
     if (st == VT_OK)
         st = plot_by_mode(top, pts, n, VT_AN_SUM_Q, 1.0, 1, ctx->err);
@@ -285,7 +266,7 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma)
         st = plot_by_mode(bot, pts, n, VT_AN_SUM_TAU_MEAN, 1.0, 0, ctx->err);
     char lab[128];
     int seeds = max_seeds(pts, n);
-    snprintf(lab, sizeof lab, "(a)  <i>Γ</i> = %g, <i>f</i> = 10 Hz", gamma);
+    snprintf(lab, sizeof lab, "(a)  <i>Γ</i> = %g, <i>f</i> = %g Hz", gamma, freq);
     if (st == VT_OK)
         st = vt_render_plot_corner_text(top, VT_RENDER_PLOT_UPPER_LEFT, lab, ctx->err);
     snprintf(lab, sizeof lab, "(b)  %d seed%s%s", seeds, seeds == 1 ? "" : "s",
@@ -300,10 +281,11 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma)
     return fig_write(ctx, p, name) ? 1 : 0;
 }
 
-static int fig2(fig_ctx *c, const char *n) { return fig_qtau(c, n, 2); }
-static int fig3(fig_ctx *c, const char *n) { return fig_qtau(c, n, 3); }
-static int gamma4(fig_ctx *c, const char *n) { return fig_qtau(c, n, 4); }
-static int gamma5(fig_ctx *c, const char *n) { return fig_qtau(c, n, 5); }
+static int fig2(fig_ctx *c, const char *n) { return fig_qtau(c, n, 2, 10); }
+static int fig3(fig_ctx *c, const char *n) { return fig_qtau(c, n, 3, 10); }
+static int gamma4(fig_ctx *c, const char *n) { return fig_qtau(c, n, 4, 10); }
+static int gamma5(fig_ctx *c, const char *n) { return fig_qtau(c, n, 5, 10); }
+static int freq20(fig_ctx *c, const char *n) { return fig_qtau(c, n, 2, 20); }
 
 /* ---- band shares ---- */
 
@@ -341,7 +323,7 @@ static int shares(fig_ctx *ctx, const char *name)
             s.line_width = 0.7;
             s.marker_size = 3.2;
             double X[64], Y[64], E[64];
-            size_t ng = with_gaps(x, y, e, (size_t)n[g], X, Y, E);
+            size_t ng = fig_with_gaps(x, y, e, (size_t)n[g], X, Y, E);
             st = vt_render_plot_errorbars(pa, ng, X, Y, E, s, g == 1 ? leg[k] : NULL, ctx->err);
         }
         char lab[64];
@@ -451,6 +433,7 @@ const fig_entry vt_fig_paper[] = {
     {"fig3", "Q and mean tau against H at Gamma = 3 (paper Fig. 3)", fig3},
     {"gamma4", "Q and mean tau against H at Gamma = 4", gamma4},
     {"gamma5", "Q and mean tau against H at Gamma = 5", gamma5},
+    {"freq20", "Q and mean tau against H at Gamma = 2, f = 20 Hz", freq20},
     {"shares", "band shares of f0, f0/2, f0/3 against H at Gamma = 2 and 3", shares},
     {"dtau", "D(tau) for H = 1, 8, 12, 16, 28 at Gamma = 2", dtau},
     {NULL, NULL, NULL},

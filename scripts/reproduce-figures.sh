@@ -19,8 +19,9 @@ t0=$(date +%s)
 step() { echo "reproduce-figures: $*"; "$VT" "$@" "${J[@]}"; }
 # Fig. 1-3, Gamma = 4, 5 and the band shares: H = 1..30 at f = 10 Hz.
 step sweep -o "$SWEEP" -q --H 1:30 --gamma 2,3,4,5 --seeds "$SEEDS"
-# R(t) at three frequencies.
-step sweep -o "$SWEEP" -q --H 12 --freq 20,100 --seeds "$SEEDS"
+# Q against H at f = 20 Hz, and R(t) at three frequencies.
+step sweep -o "$SWEEP" -q --H 1:30 --freq 20 --seeds "$SEEDS"
+step sweep -o "$SWEEP" -q --H 12 --freq 100 --seeds "$SEEDS"
 # e = 0.8 against the paper's e.
 step sweep -o "$SWEEP" -q --H 1:30 --restitution 0.8 --seeds "$SEEDS"
 # The single particle, finely sampled (one seed: one disk has nothing random but its radius).
