@@ -2,7 +2,7 @@
 # Run every sweep the figures need and draw every figure into figures/ (PDF, SVG, PNG).
 # Complete runs are kept, so a second call only draws (and an interrupted one resumes).
 # Environment: BUILD_DIR (build), SWEEP (BUILD_DIR/sweeps/paper), OUT (figures), SEEDS (3),
-#              JOBS (all cores), FORMATS (pdf,svg,png).
+#              JOBS (all cores), FORMATS (pdf,png: what figures/ keeps; add svg if wanted).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
@@ -10,7 +10,7 @@ VT=${VT:-$BUILD_DIR/cli/vtube}
 SWEEP=${SWEEP:-$BUILD_DIR/sweeps/paper}
 OUT=${OUT:-figures}
 SEEDS=${SEEDS:-3}
-FORMATS=${FORMATS:-pdf,svg,png}
+FORMATS=${FORMATS:-pdf,png}
 J=()
 if [ -n "${JOBS:-}" ]; then J=(-j "$JOBS"); fi
 [ -x "$VT" ] || { echo "reproduce-figures: $VT not built (run scripts/setup.sh)" >&2; exit 1; }
