@@ -133,7 +133,7 @@ int vt_cmd_figure(int argc, char **argv)
                    .err = &err};
     if (vt_an_summary_read(path, &ctx.sum, &err) != VT_OK)
         return vt_cli_fail(&err);
-    if (vt_sweep_mkdir(out) != 0) {
+    if (vt_sweep_mkdir_p(out) != 0) {
         vt_an_summary_free(ctx.sum);
         return vt_cli_failf("cannot create %s", out);
     }

@@ -337,7 +337,7 @@ int vt_cmd_sweep(int argc, char **argv)
 
     char runs[4096];
     snprintf(runs, sizeof runs, "%s/runs", out);
-    if (vt_sweep_mkdir(out) != 0 || vt_sweep_mkdir(runs) != 0) {
+    if (vt_sweep_mkdir_p(out) != 0 || vt_sweep_mkdir(runs) != 0) {
         free(jl);
         return vt_cli_failf("cannot create %s", runs);
     }

@@ -39,6 +39,21 @@ int vt_sweep_mkdir(const char *path)
     return -1;
 }
 
+int vt_sweep_mkdir_p(const char *path)
+{
+    char buf[4096];
+    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+        return -1;
+    for (char *p = buf + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            if (vt_sweep_mkdir(buf) != 0)
+                return -1;
+            *p = '/';
+        }
+    return vt_sweep_mkdir(buf);
+}
+
 int vt_sweep_clear_stale(const char *runs_dir)
 {
     DIR *d = opendir(runs_dir);

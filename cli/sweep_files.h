@@ -6,6 +6,8 @@
 int vt_sweep_rmtree(const char *path);
 /* mkdir that accepts an existing directory; 0 or -1 (errno). */
 int vt_sweep_mkdir(const char *path);
+/* mkdir -p. */
+int vt_sweep_mkdir_p(const char *path);
 /* Remove runs_dir/.tmp-<pid>-* directories whose process no longer exists; returns how many. */
 int vt_sweep_clear_stale(const char *runs_dir);
 
