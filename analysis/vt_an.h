@@ -184,11 +184,15 @@ int vt_an_cutoff_keep(double R_launch, double R_min, double R_max, double cutoff
 
 /* D(tau): a GSL histogram over [tau_min, tau_max] of the m values with
  * n_bins = max(1, round((tau_max - tau_min)/bin_width)) equal bins (tau_max goes in the last
- * bin), normalised to a density (sum D * width = 1). Returns n_bins (0 when m == 0 or when all
- * tau are equal: then *width = 0) or (size_t)-1 when GSL cannot allocate. center and D need
- * n_bins entries: call with center = D = NULL to get n_bins first. */
-size_t vt_an_dtau(const double *tau, size_t m, double bin_width, double *center, double *D,
-                  double *tau_min, double *tau_max, double *width);
+ * bin), normalised to a density (sum D * width = 1). When the tau are whole multiples of a
+ * sampling interval `quantum` (> 0), a value's bin is found exactly from its sample count k
+ * above tau_min, bin = floor(k n_bins / K) with K the count of tau_max, so that a tau on a bin
+ * edge goes to the upper bin whatever the rounding; quantum = 0 bins real values as GSL does.
+ * Returns n_bins (0 when m == 0 or when all tau are equal: then *width = 0) or (size_t)-1 when
+ * GSL cannot allocate. center and D need n_bins entries: call with center = D = NULL to get
+ * n_bins first. */
+size_t vt_an_dtau(const double *tau, size_t m, double bin_width, double quantum, double *center,
+                  double *D, double *tau_min, double *tau_max, double *width);
 /* Q = sqrt((1/(tau_max - tau_min)) * integral (D - Dbar)^2 dtau) for a piecewise-constant D of
  * n_bins bins of equal width covering [tau_min, tau_max]; NaN when n_bins < 2. */
 double vt_an_q(const double *D, size_t n_bins, double width);

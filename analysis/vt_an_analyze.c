@@ -116,13 +116,13 @@ static vt_status analyze_tau(const vt_an_series *s, const vt_an_options *o, vt_a
     r->tau_count = (int)m;
     double T = 1.0 / s->freq;
     d->bin_width = 0;
-    size_t nb = vt_an_dtau(kept, m, o->bin_width * T, NULL, NULL, &d->tau_min, &d->tau_max,
+    size_t nb = vt_an_dtau(kept, m, o->bin_width * T, 1.0 / (s->freq * s->samples_per_cycle), NULL, NULL, &d->tau_min, &d->tau_max,
                            &d->bin_width);
     if (nb > 0) {
         d->bin_center = malloc(nb * sizeof(double));
         d->D = malloc(nb * sizeof(double));
         if (!d->bin_center || !d->D ||
-            vt_an_dtau(kept, m, o->bin_width * T, d->bin_center, d->D, &d->tau_min, &d->tau_max,
+            vt_an_dtau(kept, m, o->bin_width * T, 1.0 / (s->freq * s->samples_per_cycle), d->bin_center, d->D, &d->tau_min, &d->tau_max,
                        &d->bin_width) != nb) {
             free(kept);
             return vt_err_set(err, VT_ENOMEM, "out of memory for D(tau)");

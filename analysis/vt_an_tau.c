@@ -79,8 +79,8 @@ int vt_an_cutoff_keep(double R_launch, double R_min, double R_max, double cutoff
     return (R_launch - R_min) / (R_max - R_min) <= cutoff;
 }
 
-size_t vt_an_dtau(const double *tau, size_t m, double bin_width, double *center, double *D,
-                  double *tau_min, double *tau_max, double *width)
+size_t vt_an_dtau(const double *tau, size_t m, double bin_width, double quantum, double *center,
+                  double *D, double *tau_min, double *tau_max, double *width)
 {
     *width = 0;
     if (m == 0) {
@@ -107,9 +107,19 @@ size_t vt_an_dtau(const double *tau, size_t m, double bin_width, double *center,
     if (!h)
         return (size_t)-1;
     gsl_histogram_set_ranges_uniform(h, lo, hi);
-    for (size_t i = 0; i < m; i++)
-        if (gsl_histogram_increment(h, tau[i]) != 0)
+    long long K = quantum > 0 ? llround((hi - lo) / quantum) : 0;
+    for (size_t i = 0; i < m; i++) {
+        if (K > 0) {
+            /* Sampled tau often sit exactly on bin edges: choose the bin in integers. */
+            long long k = llround((tau[i] - lo) / quantum);
+            size_t b = (size_t)((k * (long long)nb) / K);
+            if (b >= nb)
+                b = nb - 1;
+            h->bin[b] += 1.0;
+        } else if (gsl_histogram_increment(h, tau[i]) != 0) {
             gsl_histogram_accumulate(h, h->range[nb - 1], 1.0); /* tau == tau_max */
+        }
+    }
     for (size_t b = 0; b < nb; b++) {
         double a, z;
         gsl_histogram_get_range(h, b, &a, &z);

@@ -27,6 +27,7 @@ if p.returncode != 0:
     print(f"FAILED: vtube run exited {p.returncode}: {p.stderr}", file=sys.stderr)
     sys.exit(1)
 T = 0.1
+SPC = 100  # samples per cycle of the run (vtube run default)
 failures = []
 
 
@@ -43,9 +44,13 @@ def analyse(cutoff, rule):
 
 
 def q_numpy(tau):
+    # the documented rule: bins over [min, max], a value's bin from its whole sample count
     L = tau.max() - tau.min()
     nb = max(1, int(np.floor(L / (0.05 * T) + 0.5)))
-    cnt, _ = np.histogram(tau, bins=nb, range=(tau.min(), tau.max()))
+    ds = T / SPC
+    k = np.rint((tau - tau.min()) / ds).astype(np.int64)
+    K = int(round(L / ds))
+    cnt = np.bincount(np.minimum(k * nb // K, nb - 1), minlength=nb)
     w = L / nb
     D = cnt / (len(tau) * w)
     Dbar = (D * w).sum() / L

@@ -215,9 +215,9 @@ static void test_q(void)
                 x = 0.2;
             tau[m++] = x;
         }
-    size_t nb = vt_an_dtau(tau, m, w, NULL, NULL, &lo, &hi, &width);
+    size_t nb = vt_an_dtau(tau, m, w, 0.0, NULL, NULL, &lo, &hi, &width);
     CHECK(nb == 20, "uniform: %zu bins", nb);
-    CHECK(vt_an_dtau(tau, m, w, c, D, &lo, &hi, &width) == nb, "uniform: bins changed");
+    CHECK(vt_an_dtau(tau, m, w, 0.0, c, D, &lo, &hi, &width) == nb, "uniform: bins changed");
     double integral = 0;
     for (size_t b = 0; b < nb; b++)
         integral += D[b] * width;
@@ -233,7 +233,7 @@ static void test_q(void)
         tau[m++] = 0.15;
     for (int j = 0; j < 50; j++)
         tau[m++] = 0.15 + K * w;
-    nb = vt_an_dtau(tau, m, w, c, D, &lo, &hi, &width);
+    nb = vt_an_dtau(tau, m, w, 0.0, c, D, &lo, &hi, &width);
     CHECK(nb == (size_t)K, "two deltas: %zu bins, expected %d", nb, K);
     CHECK_REL(vt_an_q(D, nb, width), sqrt(K / 2.0 - 1) / (K * w), 1e-9, "two deltas: Q");
 
@@ -243,25 +243,25 @@ static void test_q(void)
     for (int j = 0; j < 99; j++)
         tau[m++] = 0.2;
     tau[m++] = 0.2 + K * w;
-    nb = vt_an_dtau(tau, m, w, c, D, &lo, &hi, &width);
+    nb = vt_an_dtau(tau, m, w, 0.0, c, D, &lo, &hi, &width);
     double L = K * w;
     CHECK_REL(vt_an_q(D, nb, width), sqrt(((0.99 * 0.99 + 0.01 * 0.01) / w - 1 / L) / L), 1e-9,
               "delta-like: Q");
     /* narrower bins see a sharper peak: Q grows as 1/sqrt(w) */
-    nb = vt_an_dtau(tau, m, w / 4, c, D, &lo, &hi, &width);
+    nb = vt_an_dtau(tau, m, w / 4, 0.0, c, D, &lo, &hi, &width);
     CHECK_REL(vt_an_q(D, nb, width),
               sqrt(((0.99 * 0.99 + 0.01 * 0.01) / (w / 4) - 1 / L) / L), 1e-9,
               "delta-like, w/4: Q");
 
     /* undefined cases: no values, all equal, one bin */
-    CHECK(vt_an_dtau(tau, 0, w, c, D, &lo, &hi, &width) == 0, "empty");
+    CHECK(vt_an_dtau(tau, 0, w, 0.0, c, D, &lo, &hi, &width) == 0, "empty");
     m = 0;
     for (int j = 0; j < 10; j++)
         tau[m++] = 0.3;
-    CHECK(vt_an_dtau(tau, m, w, c, D, &lo, &hi, &width) == 0 && width == 0, "all equal");
+    CHECK(vt_an_dtau(tau, m, w, 0.0, c, D, &lo, &hi, &width) == 0 && width == 0, "all equal");
     CHECK(isnan(vt_an_q(D, 0, 0)), "Q of no bins");
     tau[0] = 0.3 + 0.2 * w; /* range < half a bin: one bin */
-    nb = vt_an_dtau(tau, m, w, c, D, &lo, &hi, &width);
+    nb = vt_an_dtau(tau, m, w, 0.0, c, D, &lo, &hi, &width);
     CHECK(nb == 1 && isnan(vt_an_q(D, nb, width)), "one bin: %zu bins, Q not NaN", nb);
     free(tau);
     free(c);
