@@ -5,3 +5,8 @@ add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(render)
 add_subdirectory(cli)
+
+add_test(NAME symbols_prefix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh $<TARGET_FILE:vtsim>
+                 $<TARGET_FILE:vtanalysis> $<TARGET_FILE:vtrender>)
+set_tests_properties(symbols_prefix PROPERTIES LABELS "unit")
