@@ -30,3 +30,9 @@ endforeach()
 set_tests_properties(render.cli PROPERTIES LABELS "cli;image" TIMEOUT 120)
 set_tests_properties(render.export PROPERTIES LABELS "cli" TIMEOUT 60)
 set_tests_properties(render.movie PROPERTIES LABELS "movie" TIMEOUT 120)
+
+# sanitizer builds: ignore fontconfig's process-lifetime caches (tests/render/lsan.supp)
+if(VT_SANITIZE)
+  set_property(TEST render.frames render.images render.cli render.export render.movie APPEND
+               PROPERTY ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
