@@ -62,8 +62,14 @@ vt_render_rgb vt_render_palette_diverging(double u)
 
 uint32_t vt_render_layer_bands(const vt_render_scene *sc)
 {
-    return sc->n_layers < VT_RENDER_LAYER_COLORS ? (sc->n_layers ? sc->n_layers : 1)
-                                                 : VT_RENDER_LAYER_COLORS;
+    uint32_t nl = sc->n_layers ? sc->n_layers : 1;
+    if (nl <= VT_RENDER_LAYER_COLORS)
+        return nl;
+    /* bands of equal thickness when some count from 7 down to 4 divides the layers */
+    for (uint32_t b = VT_RENDER_LAYER_COLORS; b >= 4; b--)
+        if (nl % b == 0)
+            return b;
+    return VT_RENDER_LAYER_COLORS;
 }
 
 uint32_t vt_render_layer_band(const vt_render_scene *sc, uint32_t layer)
