@@ -7,7 +7,9 @@
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
+#include <stdlib.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include "plot_internal.h"
 
@@ -89,6 +91,58 @@ static vt_status write_vector(vt_render_plot *p, const char *tmp, int pdf, vt_er
     return st != VT_OK ? st : st2;
 }
 
+static void put_be32(unsigned char *p, uint32_t v)
+{
+    p[0] = (unsigned char)(v >> 24);
+    p[1] = (unsigned char)(v >> 16);
+    p[2] = (unsigned char)(v >> 8);
+    p[3] = (unsigned char)v;
+}
+
+/* Cairo writes no resolution: insert a pHYs chunk (pixels per metre) after IHDR so that viewers
+ * and typesetters see 300 dpi and the physical size of the figure. */
+static vt_status png_set_dpi(const char *path, double dpi, vt_err *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return vt_err_set(err, VT_EIO, "cannot reopen %s: %s", path, strerror(errno));
+    if (fseek(f, 0, SEEK_END) != 0) {
+        fclose(f);
+        return vt_err_set(err, VT_EIO, "cannot read %s", path);
+    }
+    long n = ftell(f);
+    rewind(f);
+    unsigned char *buf = n > 33 ? malloc((size_t)n + 21) : NULL;
+    if (!buf || fread(buf, 1, (size_t)n, f) != (size_t)n) {
+        free(buf);
+        fclose(f);
+        return vt_err_set(err, VT_EIO, "cannot read %s", path);
+    }
+    fclose(f);
+    /* Signature (8) + IHDR chunk (4 length + 4 type + 13 data + 4 CRC) = 33 bytes. */
+    if (memcmp(buf + 12, "IHDR", 4) != 0) {
+        free(buf);
+        return vt_err_set(err, VT_EFORMAT, "%s: not the PNG cairo writes", path);
+    }
+    memmove(buf + 33 + 21, buf + 33, (size_t)n - 33);
+    unsigned char *c = buf + 33;
+    uint32_t ppm = (uint32_t)lround(dpi / 0.0254);
+    put_be32(c, 9);
+    memcpy(c + 4, "pHYs", 4);
+    put_be32(c + 8, ppm);
+    put_be32(c + 12, ppm);
+    c[16] = 1; /* unit: metre */
+    put_be32(c + 17, (uint32_t)crc32(crc32(0L, Z_NULL, 0), c + 4, 13));
+    f = fopen(path, "wb");
+    vt_status st = VT_OK;
+    if (!f || fwrite(buf, 1, (size_t)n + 21, f) != (size_t)n + 21)
+        st = vt_err_set(err, VT_EIO, "cannot write %s", path);
+    if (f && fclose(f) != 0 && st == VT_OK)
+        st = vt_err_set(err, VT_EIO, "cannot write %s", path);
+    free(buf);
+    return st;
+}
+
 static vt_status write_png(vt_render_plot *p, const char *tmp, vt_err *err)
 {
     double k = VT_RENDER_PLOT_DPI / 72.0;
@@ -106,6 +160,8 @@ static vt_status write_png(vt_render_plot *p, const char *tmp, vt_err *err)
         cairo_status_t cs = cairo_surface_write_to_png(s, tmp);
         if (cs != CAIRO_STATUS_SUCCESS)
             st = vt_err_set(err, VT_EIO, "cannot write %s: %s", tmp, cairo_status_to_string(cs));
+        else
+            st = png_set_dpi(tmp, VT_RENDER_PLOT_DPI, err);
     }
     cairo_destroy(cr);
     cairo_surface_destroy(s);

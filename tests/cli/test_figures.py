@@ -205,6 +205,10 @@ def case_bytes(tmp):
     w, h = png_size(os.path.join(outs[0], "fig1.png"))
     check(w == round(3.4 * 300), "fig1.png is %d px wide, expected %d (3.4 in at 300 dpi)" %
           (w, round(3.4 * 300)))
+    png = open(os.path.join(outs[0], "fig1.png"), "rb").read()
+    i = png.find(b"pHYs")
+    check(i > 0 and struct.unpack(">IIB", png[i + 4:i + 13]) == (11811, 11811, 1),
+          "fig1.png does not declare 300 dpi (11811 pixels per metre)")
     pdf = open(os.path.join(outs[0], "fig2.pdf"), "rb").read()
     check(b"CreationDate (19980223000000Z)" in pdf or b"CreationDate (D:19980223" in pdf,
           "PDF creation date is not the fixed one")
