@@ -184,7 +184,8 @@ static double nice_up(double v)
 static void layout(vt_render_scene *sc)
 {
     const double W = sc->o.width, Hpx = sc->o.height;
-    const double u = Hpx / 720.0;
+    /* the layout unit: one pixel of the 1280x720 design, scaled to fit either dimension */
+    const double u = fmin(Hpx / 720.0, W / 1280.0);
     sc->unit = u;
     const double m = round(28 * u);
     /* the lab frame panel on the left: the whole lab frame fits its height; the cell takes at
