@@ -230,7 +230,9 @@ static void draw_disks(vt_render_canvas *cv, const vt_sim_frame *f, int s0, int 
     for (uint32_t i = 0; i < sc->n; i++) {
         double r = sc->radius[i] * k;
         double cy = sc->base_y - (f->y[i] - sc->y_lo) * k;
-        if (!isfinite(cy) || cy + r < b->y || cy - r > b->y + b->h)
+        /* a non-finite value would put the cairo context into an error state for good */
+        if (!isfinite(cy) || !isfinite(f->x[i]) || !isfinite(f->theta[i]) || cy + r < b->y ||
+            cy - r > b->y + b->h)
             continue;
         vt_render_rgb c = disk_color(sc, f, i);
         vt_render_rgb line = vt_render_rgb_luma(c) > 0.45 ? INK : (vt_render_rgb){1, 1, 1};
@@ -360,6 +362,8 @@ static void draw_lab(vt_render_canvas *cv, const vt_sim_frame *f)
 
     /* the plate: a solid half-space below plate_y */
     double py = sc->base_y - (f->plate_y - sc->y_lo) * k;
+    if (!isfinite(py))
+        py = b.y + b.h;
     cairo_rectangle(cr, b.x, py, b.w, b.y + b.h - py);
     set_rgb(cr, PLATE);
     cairo_fill(cr);
@@ -708,7 +712,7 @@ void vt_render_canvas_draw(vt_render_canvas *cv, const vt_sim_frame *f)
     cairo_save(cr);
     draw_lab(cv, f);
     draw_info(cv, f);
-    if (sc->o.chart)
+    if (sc->o.chart && isfinite(f->t) && isfinite(f->plate_y))
         draw_chart(cv, f);
     cairo_restore(cr);
     cairo_surface_flush(cv->surf);
