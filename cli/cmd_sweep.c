@@ -14,6 +14,7 @@
 #include "run_options.h"
 #include "sweep_files.h"
 #include "sweep_grid.h"
+#include "sweep_tasks.h"
 #include "vt_an.h"
 #include "vt_an_summary.h"
 #include "vt_sim.h"
@@ -41,6 +42,12 @@ static const char usage[] =
     "  -j, --jobs N           runs at a time (all cores)\n"
     "      --list             print the id of every grid point and exit (a task list)\n"
     "      --summary-only     run nothing: rebuild the summaries from the complete runs\n"
+    "      --emit-tasks FILE  write the grid as a task list, one run per line, and exit\n"
+    "      --task I           run task I (1-based, as SLURM_ARRAY_TASK_ID) of the task list\n"
+    "                         into -o SWEEP; nothing if it is complete\n"
+    "      --tasks FILE       the task list of --task and --collect (SWEEP/tasks.txt)\n"
+    "      --collect SWEEP    write the summaries of the complete runs and name every task\n"
+    "                         that is missing or failed (exit 1 if any); docs/cluster.md\n"
     "  -q, --quiet            no report on stdout\n"
     "  -h, --help             this text\n"
     "\n"
@@ -196,7 +203,11 @@ int vt_cmd_sweep(int argc, char **argv)
         quiet = 0;
     if (jobs < 1)
         jobs = 1;
-    enum { O_HG = 1, O_GAMMAG, O_FREQG, O_SEEDS, O_LIST, O_SUMONLY };
+    enum { O_HG = 1, O_GAMMAG, O_FREQG, O_SEEDS, O_LIST, O_SUMONLY, O_EMIT, O_TASK, O_TASKS,
+           O_COLLECT };
+    const char *emit_tasks = NULL, *tasks_file = NULL, *collect_dir = NULL;
+    int task = 0;
+    vt_sweep_given given = {0};
     struct option opts[72];
     int k = 0;
     opts[k++] = (struct option){"H", required_argument, 0, O_HG};
@@ -212,6 +223,10 @@ int vt_cmd_sweep(int argc, char **argv)
     opts[k++] = (struct option){"jobs", required_argument, 0, 'j'};
     opts[k++] = (struct option){"list", no_argument, 0, O_LIST};
     opts[k++] = (struct option){"summary-only", no_argument, 0, O_SUMONLY};
+    opts[k++] = (struct option){"emit-tasks", required_argument, 0, O_EMIT};
+    opts[k++] = (struct option){"task", required_argument, 0, O_TASK};
+    opts[k++] = (struct option){"tasks", required_argument, 0, O_TASKS};
+    opts[k++] = (struct option){"collect", required_argument, 0, O_COLLECT};
     opts[k++] = (struct option){"quiet", no_argument, 0, 'q'};
     opts[k++] = (struct option){"help", no_argument, 0, 'h'};
     opts[k] = (struct option){0, 0, 0, 0};
@@ -247,6 +262,19 @@ int vt_cmd_sweep(int argc, char **argv)
         case O_SUMONLY:
             summary_only = 1;
             break;
+        case O_EMIT:
+            emit_tasks = optarg;
+            break;
+        case O_TASK:
+            if (vt_cli_int("sweep", usage, "--task", optarg, 1, 100000000, &task))
+                return VT_EXIT_USAGE;
+            break;
+        case O_TASKS:
+            tasks_file = optarg;
+            break;
+        case O_COLLECT:
+            collect_dir = optarg;
+            break;
         case 'q':
             quiet = 1;
             break;
@@ -262,12 +290,21 @@ int vt_cmd_sweep(int argc, char **argv)
             int rc = vt_cli_run_option_apply("sweep", usage, c, optarg, &base, &seen);
             if (rc)
                 return rc < 0 ? VT_EXIT_USAGE : rc;
+            vt_sweep_given_note(&given, c, optarg);
         }
         }
     }
     if (optind < argc)
         return vt_cli_usage_error("sweep", usage, "unexpected argument '%s'", argv[optind]);
-    if (!out && !list)
+    if (task || collect_dir) {
+        if (H_text || gamma_text || freq_text || given.n || (task && collect_dir))
+            return vt_cli_usage_error("sweep", usage, "--task and --collect take the runs from "
+                                      "the task list: give one of them, and no grid or run "
+                                      "options");
+        return collect_dir ? vt_sweep_collect(collect_dir, tasks_file, quiet)
+                           : vt_sweep_task_run(out, tasks_file, task, quiet);
+    }
+    if (!out && !list && !emit_tasks)
         return vt_cli_usage_error("sweep", usage, "-o SWEEP is required");
     if (summary_only) {
         size_t rows;
@@ -332,6 +369,11 @@ int vt_cmd_sweep(int argc, char **argv)
             free(jl);
             return rc;
         }
+    }
+    if (emit_tasks) {
+        int rc = vt_sweep_tasks_emit(emit_tasks, &given, &jl[0].p, sizeof *jl, n_jobs, quiet);
+        free(jl);
+        return rc;
     }
     qsort(jl, n_jobs, sizeof *jl, cmp_cost);
 
