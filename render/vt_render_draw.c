@@ -562,6 +562,8 @@ static void draw_chart(vt_render_canvas *cv, const vt_sim_frame *f)
     const double vals[2] = {f->plate_y, Y};
     const vt_render_rgb cols[2] = {PLATE, Y_LINE};
     for (int j = 0; j < 2; j++) {
+        if (!isfinite(vals[j]))
+            continue;
         cairo_new_path(cr);
         cairo_arc(cr, xc, y0 - vals[j] * sy, 5 * u, 0, 2 * M_PI);
         set_rgb(cr, cols[j]);
