@@ -443,12 +443,18 @@ static void chart_line(vt_render_canvas *cv, const double *v, size_t i0, size_t 
                        double sx, double y0, double sy)
 {
     const vt_render_scene *sc = cv->sc;
+    int pen = 0; /* 1 once a point is down; a non-finite value lifts the pen */
     for (size_t i = i0; i < i1; i++) {
         double x = x0 + (sc->t[i] * sc->freq) * sx, y = y0 - v[i] * sy;
-        if (i == i0)
+        if (!isfinite(x) || !isfinite(y)) {
+            pen = 0;
+            continue;
+        }
+        if (!pen)
             cairo_move_to(cv->cr, x, y);
         else
             cairo_line_to(cv->cr, x, y);
+        pen = 1;
     }
 }
 
