@@ -125,11 +125,21 @@ static int run_job(sweep_state *s, sweep_job *job)
         vt_an_options_default(&o);
         st = vt_an_analyze_dir(tmp, &o, NULL, &err);
     }
+    /* Another sweep on the same directory may have completed this run meanwhile: keep its. */
+    if (st == VT_OK && file_exists(aj)) {
+        vt_sweep_rmtree(tmp);
+        return 3;
+    }
     /* An incomplete directory of the same id (no analysis.json) is redone from scratch. */
     if (st == VT_OK && vt_sweep_rmtree(final) != 0)
         st = vt_err_set(&err, VT_EIO, "cannot remove the incomplete run %s", final);
-    if (st == VT_OK && rename(tmp, final) != 0)
+    if (st == VT_OK && rename(tmp, final) != 0) {
+        if (file_exists(aj)) { /* lost a race with another sweep: its run is complete */
+            vt_sweep_rmtree(tmp);
+            return 3;
+        }
         st = vt_err_set(&err, VT_EIO, "cannot rename %s to %s", tmp, final);
+    }
     if (st != VT_OK) {
         vt_sweep_rmtree(tmp);
         snprintf(job->error, sizeof job->error, "%s", err.msg);
