@@ -39,12 +39,11 @@ void vt_sim_free(vt_sim *s)
         free(*arrays[k]);
     free(s->wall_lo);
     free(s->wall_hi);
-    free(s->nb_start);
-    free(s->nb_start_old);
-    free(s->nb);
-    free(s->nb_old);
+    vt_sim_list_free(&s->nb);
+    vt_sim_list_free(&s->nb_old);
     free(s->cell_head);
     free(s->cell_next);
+    free(s->cell_xw);
     free(s->tmp_i);
     free(s->tmp_j);
     free(s);
@@ -96,8 +95,9 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
         *arrays[k] = xcalloc(un, sizeof(double), &fail);
     s->wall_lo = xcalloc(un, sizeof(vt_sim_pair), &fail);
     s->wall_hi = xcalloc(un, sizeof(vt_sim_pair), &fail);
-    s->nb_start = xcalloc(un + 1, sizeof(int), &fail);
-    s->nb_start_old = xcalloc(un + 1, sizeof(int), &fail);
+    /* Empty lists until the first build. */
+    s->nb.start = xcalloc(un + 1, sizeof(int), &fail);
+    s->nb_old.start = xcalloc(un + 1, sizeof(int), &fail);
     if (fail) {
         vt_sim_free(s);
         return vt_err_set(err, VT_ENOMEM, "out of memory for %d disks", n);
@@ -208,20 +208,40 @@ typedef struct contact_force {
     double fn, ft, gn, gt;
 } contact_force;
 
+/* The constants of the contact law and the step, copied out of the state so that the compiler
+ * keeps them in registers across the stores of the force loop. */
+typedef struct law_consts {
+    double dt, damp, kn, ks, mu, h, inv_1h; /* h = γ dt / 2, inv_1h = 1 / (1 + h) */
+    int truncate;
+} law_consts;
+
+static law_consts law_of(const vt_sim *s)
+{
+    return (law_consts){.dt = s->dt,
+                        .damp = s->damp,
+                        .kn = s->kn,
+                        .ks = s->ks,
+                        .mu = s->mu,
+                        .h = s->half_gdt,
+                        .inv_1h = s->inv_1h,
+                        .truncate = s->shear_truncate};
+}
+
 /* A contact that was active and still overlaps: the common case, kept lean. The end-of-step
  * normal velocity is v_pred + (dt/2)(fn − fn_old)/m_e with this contact's own force implicit:
  * fn (1 + h) = k δ − γ m_e v_pred + h fn_old, h = γ dt / 2. */
-static inline void contact_ongoing(const vt_sim *s, vt_sim_pair *c, const vt_sim_contact_geom *g,
-                                   double vt_half, contact_force *out)
+static inline void contact_ongoing(const law_consts *L, vt_sim_pair *c,
+                                   const vt_sim_contact_geom *g, double vt_half,
+                                   contact_force *out)
 {
-    double fn = (vt_sim_contact_normal_elastic(s->kn, g->overlap) +
-                 vt_sim_contact_normal_damping(s->damp, g->me, g->vn) + s->half_gdt * c->fn) *
-                s->inv_1h;
-    double ds = c->ds + vt_half * s->dt;
-    double lim = vt_sim_contact_coulomb_limit(s->mu, fn);
-    if (s->shear_truncate)
-        ds = vt_sim_contact_truncate_shear(s->ks, ds, lim);
-    double ft = vt_sim_contact_tangential(s->ks, ds, lim);
+    double fn = (vt_sim_contact_normal_elastic(L->kn, g->overlap) +
+                 vt_sim_contact_normal_damping(L->damp, g->me, g->vn) + L->h * c->fn) *
+                L->inv_1h;
+    double ds = c->ds + vt_half * L->dt;
+    double lim = vt_sim_contact_coulomb_limit(L->mu, fn);
+    if (L->truncate)
+        ds = vt_sim_contact_truncate_shear(L->ks, ds, lim);
+    double ft = vt_sim_contact_tangential(L->ks, ds, lim);
     c->ds = ds;
     c->fn = fn;
     c->ft = ft;
@@ -232,12 +252,12 @@ static inline void contact_ongoing(const vt_sim *s, vt_sim_pair *c, const vt_sim
 
 /* A contact that began or ended inside the step (ov_prev: overlap at the step's start). Returns 0
  * when it contributes nothing. */
-static __attribute__((noinline)) int contact_edge(const vt_sim *s, vt_sim_pair *c,
+static __attribute__((noinline)) int contact_edge(const law_consts *L, vt_sim_pair *c,
                                                   const vt_sim_contact_geom *g, double vt_half,
                                                   double ov_prev, contact_force *out)
 {
-    const double dt = s->dt, gam = s->damp, kn = s->kn, ks = s->ks, mu = s->mu;
-    const double h = s->half_gdt;
+    const double dt = L->dt, gam = L->damp, kn = L->kn, ks = L->ks, mu = L->mu;
+    const double h = L->h;
     if (g->overlap > 0) {
         /* Touched a fraction sfr into the step: average over [touch, t+dt], trapezoid from
          * f(touch) = −γ m_e v (zero overlap) to f(t+dt). */
@@ -249,7 +269,7 @@ static __attribute__((noinline)) int contact_edge(const vt_sim *s, vt_sim_pair *
         double fn = fend - h * gn; /* dashpot at v_pred + (dt/2) gn / m_e */
         double ds = vt_half * q * dt;
         double lim = vt_sim_contact_coulomb_limit(mu, fn);
-        if (s->shear_truncate)
+        if (L->truncate)
             ds = vt_sim_contact_truncate_shear(ks, ds, lim);
         double ft = vt_sim_contact_tangential(ks, ds, lim);
         c->active = 1;
@@ -272,7 +292,7 @@ static __attribute__((noinline)) int contact_edge(const vt_sim *s, vt_sim_pair *
     double fc = vt_sim_contact_normal_damping(gam, g->me, vc);
     double dsc = c->ds + vt_half * sfr * dt;
     double lim = vt_sim_contact_coulomb_limit(mu, fc);
-    if (s->shear_truncate)
+    if (L->truncate)
         dsc = vt_sim_contact_truncate_shear(ks, dsc, lim);
     double ftc = vt_sim_contact_tangential(ks, dsc, lim);
     out->fn = 0;
@@ -294,8 +314,9 @@ static int wall_contact(vt_sim *s, int i, int side, double yp, double vp)
     vt_sim_contact_wall_geom(&g, side, s->y[i], yp, ai, s->px[i], s->py[i], vp, s->pw[i], s->m[i]);
     double vt_half = -side * s->vx[i] - ai * s->w[i];
     contact_force cf;
+    const law_consts L = law_of(s);
     if (g.overlap > 0 && c->active) {
-        contact_ongoing(s, c, &g, vt_half, &cf);
+        contact_ongoing(&L, c, &g, vt_half, &cf);
     } else {
         /* Overlap at the start of the step: undo the disk's and the plate's drift. */
         double yp0, vp0;
@@ -303,7 +324,7 @@ static int wall_contact(vt_sim *s, int i, int side, double yp, double vp)
         if (side < 0)
             yp0 += s->box_h;
         double ov_prev = ai - side * ((s->y[i] - dt * s->vy[i]) - yp0);
-        if (!contact_edge(s, c, &g, vt_half, ov_prev, &cf))
+        if (!contact_edge(&L, c, &g, vt_half, ov_prev, &cf))
             return 0;
     }
     if (g.overlap > s->max_sink * ai)
@@ -318,8 +339,9 @@ static int wall_contact(vt_sim *s, int i, int side, double yp, double vp)
     return g.overlap > 0;
 }
 
-/* Forces at the current positions; predicted velocities in px, py, pw. */
-static vt_status compute_forces(vt_sim *s, vt_err *err)
+/* Forces at the current positions, with the bottom plate at ylo moving with vlo; predicted
+ * velocities in px, py, pw. */
+static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
 {
     const int n = s->n;
     const double dt = s->dt;
@@ -339,32 +361,53 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
     const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
     const double *restrict px = s->px, *restrict py = s->py, *restrict pw = s->pw;
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict om = s->w;
+    const law_consts L = law_of(s);
+    const vt_sim_list *nb = &s->nb;
+    const int *restrict nbj = nb->j, *restrict start = nb->start;
+    const double *restrict shift = nb->shift, *restrict sum2 = nb->sum2;
+    unsigned char *restrict active = nb->active;
+    double *restrict hds = nb->ds, *restrict hfn = nb->fn, *restrict hft = nb->ft,
+                     *restrict hvn = nb->vn;
     for (int i = 0; i < n; i++) {
         const double xi = x[i], yi = y[i], ai = a[i];
         /* Disk i's sums stay in registers over its row. */
         double fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
-        const int end = s->nb_start[i + 1];
-        for (int k = s->nb_start[i]; k < end; k++) {
-            vt_sim_pair *c = &s->nb[k];
-            const int j = c->j;
-            double dx = xi - x[j] - c->shift, dy = yi - y[j];
-            const double sum = c->sum;
-            if (dx * dx + dy * dy >= sum * sum && !c->active)
+        const int end = start[i + 1];
+        for (int k = start[i]; k < end; k++) {
+            const int j = nbj[k];
+            const double dx = xi - x[j] - shift[k], dy = yi - y[j];
+            const double r2 = dx * dx + dy * dy;
+            if (r2 >= sum2[k] && !active[k])
                 continue;
             const double aj = a[j];
             vt_sim_contact_geom g;
             vt_sim_contact_pair_geom(&g, dx, dy, ai, aj, px[i] - px[j], py[i] - py[j], pw[i],
-                                     pw[j], c->me);
+                                     pw[j], nb->me[k]);
             /* Over the step the disks moved with their half-step velocities. */
             double hvx = vx[i] - vx[j], hvy = vy[i] - vy[j];
             double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * om[i] + aj * om[j]);
             contact_force cf;
-            if (g.overlap > 0 && c->active) {
-                contact_ongoing(s, c, &g, vt_half, &cf);
+            if (g.overlap > 0 && active[k]) {
+                vt_sim_pair c = {.ds = hds[k], .fn = hfn[k]};
+                contact_ongoing(&L, &c, &g, vt_half, &cf);
+                hds[k] = c.ds;
+                hfn[k] = c.fn;
+                hft[k] = c.ft;
+                hvn[k] = c.vn;
             } else {
                 double ox = dx - dt * hvx, oy = dy - dt * hvy;
-                double ov_prev = sum - sqrt(ox * ox + oy * oy);
-                if (!contact_edge(s, c, &g, vt_half, ov_prev, &cf))
+                double ov_prev = nb->sum[k] - sqrt(ox * ox + oy * oy);
+                /* Copies, so that g and the history stay in registers on the common path. */
+                const vt_sim_contact_geom ge = {.overlap = g.overlap, .vn = g.vn, .me = g.me};
+                vt_sim_pair c = {.active = active[k], .ds = hds[k], .fn = hfn[k], .ft = hft[k],
+                                 .vn = hvn[k]};
+                int touched = contact_edge(&L, &c, &ge, vt_half, ov_prev, &cf);
+                active[k] = (unsigned char)c.active;
+                hds[k] = c.ds;
+                hfn[k] = c.fn;
+                hft[k] = c.ft;
+                hvn[k] = c.vn;
+                if (!touched)
                     continue;
             }
             contacts += g.overlap > 0;
@@ -392,8 +435,6 @@ static vt_status compute_forces(vt_sim *s, vt_err *err)
         gt[i] += gti;
     }
     if (s->walls_on) {
-        double ylo, vlo;
-        plate_state(s, s->t, &ylo, &vlo);
         const double yhi = ylo + s->box_h;
         for (int i = 0; i < n; i++) {
             /* Most disks touch neither plate: two comparisons each. */
@@ -416,7 +457,9 @@ static vt_status initial_forces(vt_sim *s, vt_err *err)
         s->pw[i] = s->w[i];
     }
     /* With no contact active, contacts found now count as starting at the step's end. */
-    vt_status st = compute_forces(s, err);
+    double ylo, vlo;
+    plate_state(s, s->t, &ylo, &vlo);
+    vt_status st = compute_forces(s, ylo, vlo, err);
     if (st == VT_OK)
         s->forces_valid = 1;
     return st;
@@ -444,25 +487,31 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
         return st;
     const int n = s->n;
     const double dt = s->dt, hdt = 0.5 * s->dt;
+    double *restrict x = s->x, *restrict y = s->y, *restrict th = s->th;
+    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
+    double *restrict px = s->px, *restrict py = s->py, *restrict pw = s->pw;
+    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    const double *restrict inv_m = s->inv_m, *restrict inv_i = s->inv_i;
+    const double *restrict xb = s->xb, *restrict yb = s->yb;
     double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
     for (int i = 0; i < n; i++) {
-        double im = s->inv_m[i], ii = s->inv_i[i];
-        double vx = s->vx[i] + hdt * s->fx[i] * im;
-        double vy = s->vy[i] + hdt * s->fy[i] * im;
-        double om = s->w[i] + hdt * s->tq[i] * ii;
-        s->vx[i] = vx;
-        s->vy[i] = vy;
-        s->w[i] = om;
+        double im = inv_m[i], ii = inv_i[i];
+        double vxi = vx[i] + hdt * fx[i] * im;
+        double vyi = vy[i] + hdt * fy[i] * im;
+        double omi = w[i] + hdt * tq[i] * ii;
+        vx[i] = vxi;
+        vy[i] = vyi;
+        w[i] = omi;
         /* Predicted end-of-step velocity, assuming the forces stay as they are. */
-        s->px[i] = vx + hdt * s->fx[i] * im;
-        s->py[i] = vy + hdt * s->fy[i] * im;
-        s->pw[i] = om + hdt * s->tq[i] * ii;
-        double x = s->x[i] + dt * vx, y = s->y[i] + dt * vy;
-        s->x[i] = x;
-        s->y[i] = y;
-        s->th[i] += dt * om;
+        px[i] = vxi + hdt * fx[i] * im;
+        py[i] = vyi + hdt * fy[i] * im;
+        pw[i] = omi + hdt * tq[i] * ii;
+        double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
+        x[i] = xi;
+        y[i] = yi;
+        th[i] += dt * omi;
         /* Bounding box of the displacements since the list was built (vt_neighbor.c). */
-        double dx = x - s->xb[i], dy = y - s->yb[i];
+        double dx = xi - xb[i], dy = yi - yb[i];
         lo_x = dx < lo_x ? dx : lo_x;
         hi_x = dx > hi_x ? dx : hi_x;
         lo_y = dy < lo_y ? dy : lo_y;
@@ -472,19 +521,21 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     s->step++;
     /* A product, not a running sum, so sample times stay exact over 10⁶ steps. */
     s->t = s->drive_on ? (double)(s->step + s->step0) * dt : 0.0;
-    if ((st = compute_forces(s, err)) != VT_OK)
-        return st;
     double ylo, vlo;
     plate_state(s, s->t, &ylo, &vlo);
+    if ((st = compute_forces(s, ylo, vlo, err)) != VT_OK)
+        return st;
     const double yhi = ylo + s->box_h;
+    const double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
+    const double *restrict a = s->a;
     int escaped = -1;
     for (int i = 0; i < n; i++) {
-        s->vx[i] += hdt * s->gx[i] * s->inv_m[i];
-        s->vy[i] += hdt * s->gy[i] * s->inv_m[i];
-        s->w[i] += hdt * s->gt[i] * s->inv_i[i];
+        vx[i] += hdt * gx[i] * inv_m[i];
+        vy[i] += hdt * gy[i] * inv_m[i];
+        w[i] += hdt * gt[i] * inv_i[i];
         /* Written so that a NaN fails it too. */
-        double y = s->y[i], d = 2 * s->a[i];
-        if (!(y + d >= ylo && y - d <= yhi) && escaped < 0)
+        double yi = y[i], d = 2 * a[i];
+        if (!(yi + d >= ylo && yi - d <= yhi) && escaped < 0)
             escaped = i;
     }
     if (escaped >= 0 && (s->walls_on || !isfinite(s->y[escaped])))

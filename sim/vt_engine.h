@@ -4,18 +4,30 @@
 
 #include "vt_sim.h"
 
-/* One disk–disk pair of the neighbour list, or one disk–plate pair, with its contact history. */
+/* Contact history of one disk–plate pair (and the layout of one list entry's history). */
 typedef struct vt_sim_pair {
-    int j;        /* partner disk (pairs only) */
     int active;   /* overlap was positive at the end of the last step */
     double ds;    /* total shear displacement δs since the contact began, cm */
     double fn;    /* normal force at the last step (positive = repulsive), dyn */
     double ft;    /* tangential force at the last step, dyn */
     double vn;    /* normal relative velocity at the last step, cm/s */
-    double sum;   /* a_i + a_j, cm (pairs) */
-    double me;    /* effective mass m_i m_j / (m_i + m_j), g (pairs) */
-    double shift; /* periodic image: the pair's separation is x_i − x_j − shift (pairs) */
 } vt_sim_pair;
+
+/* The disk–disk neighbour list in compressed rows: the pairs of disk i are entries
+ * start[i] .. start[i+1]−1, partners j > i in increasing order. Structure of arrays: the loop
+ * over all entries each step reads only j, shift, sum2 and active (21 bytes an entry, in L1);
+ * the other arrays are touched only for the pairs in contact. */
+typedef struct vt_sim_list {
+    int *start;            /* [n + 1] row starts */
+    int *j;                /* partner disk */
+    unsigned char *active; /* overlap was positive at the end of the last step */
+    double *shift;         /* periodic image: the separation is x_i − x_j − shift */
+    double *sum2;          /* (a_i + a_j)², cm² */
+    double *sum;           /* a_i + a_j, cm */
+    double *me;            /* effective mass m_i m_j / (m_i + m_j), g */
+    double *ds, *fn, *ft, *vn; /* contact history, as in vt_sim_pair */
+    int cap;               /* entries allocated */
+} vt_sim_list;
 
 struct vt_sim {
     vt_sim_params p;       /* parameters as given */
@@ -32,18 +44,17 @@ struct vt_sim {
     double *xb, *yb;       /* positions at the last neighbour-list build */
     vt_sim_pair *wall_lo;  /* [n] contact with the bottom plate */
     vt_sim_pair *wall_hi;  /* [n] contact with the top plate */
-    /* neighbour list (compressed rows: pairs of disk i are nb[start[i] .. start[i+1]-1], j > i) */
-    int *nb_start, *nb_start_old;
-    vt_sim_pair *nb, *nb_old;
-    int nb_cap, nb_old_cap;
+    /* neighbour list and the previous one, whose histories a rebuild carries over */
+    vt_sim_list nb, nb_old;
     int *tmp_i, *tmp_j;    /* candidate pairs while building */
     int tmp_cap;
-    int nb_stale;          /* positions were set by hand: rebuild before the next forces */
-    double disp_diag2;     /* squared diagonal of the box bounding all displacements since the
-                              last build (updated by the drift) */
     /* cell grid used to build the list */
     int *cell_head, *cell_next;
     int cell_cap;
+    double *cell_xw;       /* [n] x wrapped into [0, width) at the build */
+    int nb_stale;          /* positions were set by hand: rebuild before the next forces */
+    double disp_diag2;     /* squared diagonal of the box bounding all displacements since the
+                              last build (updated by the drift) */
     double skin;           /* list radius beyond contact, cm */
     double a_max;          /* largest radius, cm */
     /* constants */
@@ -64,6 +75,7 @@ struct vt_sim {
 };
 
 vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err);
+void vt_sim_list_free(vt_sim_list *l);
 int vt_sim_neighbor_needs_rebuild(const vt_sim *s);
 
 #endif

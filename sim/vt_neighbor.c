@@ -1,19 +1,43 @@
 /* Verlet neighbour list built from a cell grid, so the cost stays O(N) in wide boxes.
  *
  * A pair is listed when its gap is below the skin; the list is rebuilt before any unlisted pair
- * can touch (see vt_sim_neighbor_needs_rebuild). Each
- * row (pairs i < j of disk i) is sorted by j, which makes the force summation order, and with it
- * every result, a pure function of the state. Contact histories move from the old list to the new. */
+ * can touch (see vt_sim_neighbor_needs_rebuild). Each row (pairs i < j of disk i) is sorted by j,
+ * which makes the force summation order, and with it every result, a pure function of the state.
+ * Contact histories move from the old list to the new.
+ *
+ * Which pairs near the skin's edge get listed does not change any result (a listed pair that does
+ * not overlap contributes nothing), so the candidate test works on x wrapped once per build; only
+ * the image shift stored for the force loop is computed from the unwrapped positions. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "vt_engine.h"
 
-/* Nearest-image offset of a separation along the periodic x. */
-static inline double image_shift(double dx, double w)
+/* nearbyint(q) for the pairs of the list, without a libm call: |q| is far from 2^63, and a tie
+ * (a pair exactly half a width apart) is never listed because every reach is below width / 2.
+ * copysign keeps nearbyint's −0 for small negative q, so the shifts are bit for bit the same. */
+static inline double nearest_int(double q)
 {
-    return w * nearbyint(dx / w);
+    double t = (double)(long long)q;
+    double d = q - t; /* exact */
+    if (d > 0.5)
+        t += 1.0;
+    else if (d < -0.5)
+        t -= 1.0;
+    return copysign(t, q);
+}
+
+/* x wrapped into [0, w): any nearby value will do for the candidate test (see above). */
+static inline double wrap(double x, double w)
+{
+    double k = (double)(long long)(x / w);
+    double r = x - w * k;
+    if (r < 0)
+        r += w;
+    if (r >= w)
+        r -= w;
+    return r;
 }
 
 int vt_sim_neighbor_needs_rebuild(const vt_sim *s)
@@ -40,32 +64,51 @@ static int grow_int(int **p, int need, int *cap)
     return 0;
 }
 
-static int add_candidate(vt_sim *s, int *count, int p, int q)
+void vt_sim_list_free(vt_sim_list *l)
 {
-    s->candidates++;
-    int i = p < q ? p : q, j = p < q ? q : p;
-    double dx = s->x[i] - s->x[j], dy = s->y[i] - s->y[j];
-    dx -= image_shift(dx, s->width);
-    double reach = s->a[i] + s->a[j] + s->skin;
-    if (dx * dx + dy * dy >= reach * reach)
+    free(l->start);
+    free(l->j);
+    free(l->active);
+    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me, &l->ds, &l->fn, &l->ft, &l->vn};
+    for (size_t k = 0; k < sizeof d / sizeof d[0]; k++)
+        free(*d[k]);
+    memset(l, 0, sizeof *l);
+}
+
+/* Room for `need` entries in every array of the list (contents are not kept). */
+static int list_reserve(vt_sim_list *l, int need)
+{
+    if (need <= l->cap)
         return 0;
-    if (*count >= s->tmp_cap) {
-        int cap_i = s->tmp_cap, cap_j = s->tmp_cap;
-        if (grow_int(&s->tmp_i, *count + 1, &cap_i) || grow_int(&s->tmp_j, *count + 1, &cap_j))
+    int nc = l->cap ? l->cap : 64;
+    while (nc < need)
+        nc *= 2;
+    size_t un = (size_t)nc;
+    int *j = realloc(l->j, un * sizeof *j);
+    if (!j)
+        return -1;
+    l->j = j;
+    unsigned char *act = realloc(l->active, un);
+    if (!act)
+        return -1;
+    l->active = act;
+    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me, &l->ds, &l->fn, &l->ft, &l->vn};
+    for (size_t k = 0; k < sizeof d / sizeof d[0]; k++) {
+        double *q = realloc(*d[k], un * sizeof *q);
+        if (!q)
             return -1;
-        s->tmp_cap = cap_i < cap_j ? cap_i : cap_j;
+        *d[k] = q;
     }
-    s->tmp_i[*count] = i;
-    s->tmp_j[*count] = j;
-    (*count)++;
+    l->cap = nc;
     return 0;
 }
 
 vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
 {
     const int n = s->n;
-    const double w = s->width;
+    const double w = s->width, hw = 0.5 * s->width;
     const double rc = 2.0 * s->a_max + s->skin;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a, *restrict m = s->m;
     /* Fewer than three cells across would make the ±1 stencil visit a cell twice. */
     int ncx = (int)floor(w / rc);
     if (ncx < 3)
@@ -73,10 +116,8 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
     double cw = w / ncx;
     double ymin = INFINITY, ymax = -INFINITY;
     for (int i = 0; i < n; i++) {
-        if (s->y[i] < ymin)
-            ymin = s->y[i];
-        if (s->y[i] > ymax)
-            ymax = s->y[i];
+        ymin = y[i] < ymin ? y[i] : ymin;
+        ymax = y[i] > ymax ? y[i] : ymax;
     }
     double ch = rc;
     long ncy = (long)floor((ymax - ymin) / ch) + 1;
@@ -96,111 +137,128 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
         return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid (%d cells)", ncell);
     if (!s->cell_next && !(s->cell_next = malloc((size_t)n * sizeof *s->cell_next)))
         return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid");
+    if (!s->cell_xw && !(s->cell_xw = malloc((size_t)n * sizeof *s->cell_xw)))
+        return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid");
+    double *restrict xw = s->cell_xw;
+    int *restrict head = s->cell_head, *restrict next = s->cell_next;
     for (int c = 0; c < ncell; c++)
-        s->cell_head[c] = -1;
+        head[c] = -1;
+    const double inv_cw = 1.0 / cw, inv_ch = 1.0 / ch;
     for (int i = n - 1; i >= 0; i--) {
-        double xm = fmod(s->x[i], w);
-        int cx = (int)((xm < 0 ? xm + w : xm) / cw);
+        xw[i] = wrap(x[i], w);
+        int cx = (int)(xw[i] * inv_cw);
         if (cx >= ncx)
             cx = ncx - 1;
-        int cy = (int)((s->y[i] - ymin) / ch);
+        int cy = (int)((y[i] - ymin) * inv_ch);
         if (cy >= ncy)
             cy = (int)ncy - 1;
         int c = cy * ncx + cx;
-        s->cell_next[i] = s->cell_head[c];
-        s->cell_head[c] = i;
+        next[i] = head[c];
+        head[c] = i;
     }
     /* Half stencil: own cell, then right, and the three cells of the next row. */
     static const int stencil3[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
     static const int stencil1[1][2] = {{0, 1}};
     const int (*st)[2] = ncx >= 3 ? stencil3 : stencil1;
     int nst = ncx >= 3 ? 4 : 1;
+    /* Candidates are tested inline; the squared reach is below (2 a_max + skin)², so a candidate
+     * farther than rc in y or x is rejected before the radii are read. */
+    const double skin = s->skin;
     int count = 0;
+    long tested = 0;
     for (int cy = 0; cy < ncy; cy++)
         for (int cx = 0; cx < ncx; cx++) {
             int c = cy * ncx + cx;
-            for (int p = s->cell_head[c]; p >= 0; p = s->cell_next[p]) {
-                for (int q = s->cell_next[p]; q >= 0; q = s->cell_next[q])
-                    if (add_candidate(s, &count, p, q))
-                        goto oom;
-                for (int k = 0; k < nst; k++) {
-                    int nx = cx + st[k][0], ny = cy + st[k][1];
-                    if (ny >= ncy)
-                        continue;
-                    nx = (nx + ncx) % ncx;
-                    for (int q = s->cell_head[ny * ncx + nx]; q >= 0; q = s->cell_next[q])
-                        if (add_candidate(s, &count, p, q))
-                            goto oom;
+            for (int p = head[c]; p >= 0; p = next[p]) {
+                const double xp = xw[p], yp = y[p], ap = a[p] + skin;
+                /* k = −1: the rest of p's own cell; then the stencil cells. */
+                for (int k = -1; k < nst; k++) {
+                    int q;
+                    if (k < 0)
+                        q = next[p];
+                    else {
+                        int nx = cx + st[k][0], ny = cy + st[k][1];
+                        if (ny >= ncy)
+                            continue;
+                        nx = (nx + ncx) % ncx;
+                        q = head[ny * ncx + nx];
+                    }
+                    for (; q >= 0; q = next[q]) {
+                        tested++;
+                        double dx = xp - xw[q], dy = yp - y[q];
+                        dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                        double reach = ap + a[q];
+                        if (dx * dx + dy * dy >= reach * reach)
+                            continue;
+                        if (count >= s->tmp_cap) {
+                            int cap_i = s->tmp_cap, cap_j = s->tmp_cap;
+                            if (grow_int(&s->tmp_i, count + 1, &cap_i) ||
+                                grow_int(&s->tmp_j, count + 1, &cap_j))
+                                goto oom;
+                            s->tmp_cap = cap_i < cap_j ? cap_i : cap_j;
+                        }
+                        s->tmp_i[count] = p < q ? p : q;
+                        s->tmp_j[count] = p < q ? q : p;
+                        count++;
+                    }
                 }
             }
         }
+    s->candidates += tested;
     {
         /* The current list becomes the old one, whose histories the new entries inherit. */
-        vt_sim_pair *tp = s->nb_old;
+        vt_sim_list tl = s->nb_old;
         s->nb_old = s->nb;
-        s->nb = tp;
-        int tc = s->nb_old_cap;
-        s->nb_old_cap = s->nb_cap;
-        s->nb_cap = tc;
-        int *ts = s->nb_start_old;
-        s->nb_start_old = s->nb_start;
-        s->nb_start = ts;
+        s->nb = tl;
+        vt_sim_list *L = &s->nb;
+        const vt_sim_list *O = &s->nb_old;
         int have_old = s->rebuilds > 0 && !s->nb_stale;
-        if (count > s->nb_cap) {
-            int nc = s->nb_cap ? s->nb_cap : 64;
-            while (nc < count)
-                nc *= 2;
-            vt_sim_pair *q = realloc(s->nb, (size_t)nc * sizeof *q);
-            if (!q)
-                goto oom;
-            s->nb = q;
-            s->nb_cap = nc;
-        }
-        memset(s->nb_start, 0, (size_t)(n + 1) * sizeof *s->nb_start);
+        if (!L->start && !(L->start = malloc((size_t)(n + 1) * sizeof *L->start)))
+            goto oom;
+        if (list_reserve(L, count))
+            goto oom;
+        int *restrict start = L->start, *restrict lj = L->j;
+        memset(start, 0, (size_t)(n + 1) * sizeof *start);
         for (int k = 0; k < count; k++)
-            s->nb_start[s->tmp_i[k] + 1]++;
+            start[s->tmp_i[k] + 1]++;
         for (int i = 0; i < n; i++)
-            s->nb_start[i + 1] += s->nb_start[i];
+            start[i + 1] += start[i];
         /* Scatter with the row starts as fill cursors, then shift them back. */
-        for (int k = 0; k < count; k++) {
-            int i = s->tmp_i[k];
-            int pos = s->nb_start[i]++;
-            int j = s->tmp_j[k];
-            s->nb[pos] = (vt_sim_pair){.j = j,
-                                       .sum = s->a[i] + s->a[j],
-                                       .me = s->m[i] * s->m[j] / (s->m[i] + s->m[j]),
-                                       .shift = image_shift(s->x[i] - s->x[j], w)};
-        }
+        for (int k = 0; k < count; k++)
+            lj[start[s->tmp_i[k]]++] = s->tmp_j[k];
         for (int i = n; i > 0; i--)
-            s->nb_start[i] = s->nb_start[i - 1];
-        s->nb_start[0] = 0;
+            start[i] = start[i - 1];
+        start[0] = 0;
         for (int i = 0; i < n; i++) {
-            vt_sim_pair *row = s->nb + s->nb_start[i];
-            int len = s->nb_start[i + 1] - s->nb_start[i];
-            for (int a = 1; a < len; a++) {
-                vt_sim_pair v = row[a];
-                int b = a - 1;
-                while (b >= 0 && row[b].j > v.j) {
-                    row[b + 1] = row[b];
+            const int r0 = start[i], r1 = start[i + 1];
+            for (int e = r0 + 1; e < r1; e++) { /* rows are short: insertion sort */
+                int v = lj[e], b = e - 1;
+                while (b >= r0 && lj[b] > v) {
+                    lj[b + 1] = lj[b];
                     b--;
                 }
-                row[b + 1] = v;
+                lj[b + 1] = v;
             }
-            if (!have_old)
-                continue;
-            const vt_sim_pair *old = s->nb_old + s->nb_start_old[i];
-            int olen = s->nb_start_old[i + 1] - s->nb_start_old[i];
-            for (int a = 0, b = 0; a < len && b < olen;) {
-                if (row[a].j == old[b].j) {
-                    double shift = row[a].shift;
-                    row[a] = old[b];
-                    row[a].shift = shift;
-                    a++;
+            int b = have_old ? O->start[i] : 0, b1 = have_old ? O->start[i + 1] : 0;
+            for (int e = r0; e < r1; e++) {
+                const int j = lj[e];
+                const double sum = a[i] + a[j];
+                L->sum[e] = sum;
+                L->sum2[e] = sum * sum;
+                L->me[e] = m[i] * m[j] / (m[i] + m[j]);
+                L->shift[e] = w * nearest_int((x[i] - x[j]) / w);
+                while (b < b1 && O->j[b] < j)
                     b++;
-                } else if (row[a].j < old[b].j)
-                    a++;
-                else
-                    b++;
+                if (b < b1 && O->j[b] == j) {
+                    L->active[e] = O->active[b];
+                    L->ds[e] = O->ds[b];
+                    L->fn[e] = O->fn[b];
+                    L->ft[e] = O->ft[b];
+                    L->vn[e] = O->vn[b];
+                } else {
+                    L->active[e] = 0;
+                    L->ds[e] = L->fn[e] = L->ft[e] = L->vn[e] = 0;
+                }
             }
         }
     }

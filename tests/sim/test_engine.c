@@ -27,13 +27,13 @@ static double energy(const vt_sim *s)
         e += s->m[i] * s->g * s->y[i];
     }
     for (int i = 0; i < s->n; i++)
-        for (int k = s->nb_start[i]; k < s->nb_start[i + 1]; k++) {
-            const vt_sim_pair *c = &s->nb[k];
-            int j = c->j;
-            double dx = s->x[i] - s->x[j] - c->shift, dy = s->y[i] - s->y[j];
-            double ov = c->sum - sqrt(dx * dx + dy * dy);
+        for (int k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
+            const vt_sim_pair c = {.ds = s->nb.ds[k], .fn = s->nb.fn[k]};
+            int j = s->nb.j[k];
+            double dx = s->x[i] - s->x[j] - s->nb.shift[k], dy = s->y[i] - s->y[j];
+            double ov = s->nb.sum[k] - sqrt(dx * dx + dy * dy);
             if (ov > 0)
-                e += 0.5 * s->kn * ov * ov + shear_energy(s, c);
+                e += 0.5 * s->kn * ov * ov + shear_energy(s, &c);
         }
     for (int i = 0; i < s->n; i++) {
         double ov = s->a[i] - (s->y[i] - s->y_rest);
