@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "vt_render_internal.h"
 
@@ -135,14 +134,16 @@ vt_status vt_render_scene_add(vt_render_scene *sc, const vt_sim_frame *f, int in
         sc->Y_lo = Y;
     if (Y > sc->Y_hi)
         sc->Y_hi = Y;
-    if (grow((void **)&sc->speed, &sc->cap_samples, sc->samples + sc->n, sizeof(float))) {
+    size_t cap_before = sc->cap_samples;
+    if (grow((void **)&sc->speed, &sc->cap_samples, sc->samples + sc->n, sizeof(float)))
         return vt_err_set(err, VT_ENOMEM, "out of memory building the scene");
+    if (sc->cap_samples != cap_before || !sc->spin) { /* spin shares the capacity of speed */
+        float *spin = realloc(sc->spin, sc->cap_samples * sizeof(float));
+        if (!spin)
+            return vt_err_set(err, VT_ENOMEM, "out of memory building the scene");
+        sc->spin = spin;
     }
-    size_t cs = sc->samples; /* spin shares the capacity of speed */
-    float *spin = realloc(sc->spin, sc->cap_samples * sizeof(float));
-    if (!spin)
-        return vt_err_set(err, VT_ENOMEM, "out of memory building the scene");
-    sc->spin = spin;
+    size_t cs = sc->samples;
     for (uint32_t i = 0; i < sc->n; i++) {
         double top = f->y[i] + sc->radius[i];
         if (top > sc->top_hi && isfinite(top))
