@@ -20,6 +20,28 @@
 
 #include "vt_contact.h"
 
+/* Two doubles in an SSE2 register; loads and stores that need no alignment. */
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+
+static inline v2d ld2(const double *p)
+{
+    v2d v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+static inline void st2(double *p, v2d v)
+{
+    memcpy(p, &v, sizeof v);
+}
+
+/* Per lane m ? a : b, m from a vector comparison (all ones or zero). */
+static inline v2d sel2(v2l m, v2d a, v2d b)
+{
+    return (v2d)((m & (v2l)a) | (~m & (v2l)b));
+}
+
 static void *xcalloc(size_t n, size_t size, int *fail)
 {
     void *p = calloc(n ? n : 1, size);
@@ -141,9 +163,10 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->y_rest = s->A * sin(s->omega * (double)s->step0 * s->dt);
     s->half_gdt = 0.5 * s->dt * s->damp;
     s->inv_1h = 1.0 / (1.0 + s->half_gdt);
-    /* Skin: the list holds pairs up to one largest radius apart. Measured over skins of 0.25 to
-     * 1.25 a_max, this is the fastest for H = 12 and 28 (lists rebuilt every ~17 steps). */
-    s->skin = s->a_max;
+    /* Skin: the list holds pairs up to 0.6 largest radii apart. With the cheap build, 0.6 a_max
+     * takes the fewest instructions per step for H = 12 and 28 (callgrind over 0.4 to 1 a_max;
+     * the results do not depend on it: a listed pair that does not touch contributes nothing). */
+    s->skin = 0.6 * s->a_max;
     if (s->width <= 2.0 * (2.0 * s->a_max + s->skin))
         s->skin = 0.5 * (0.5 * s->width - 2.0 * s->a_max);
     const char *what;
@@ -493,8 +516,37 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     const double *restrict inv_m = s->inv_m, *restrict inv_i = s->inv_i;
     const double *restrict xb = s->xb, *restrict yb = s->yb;
-    double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
-    for (int i = 0; i < n; i++) {
+    /* Two disks at a time in SSE2 vectors (GCC vector extensions): the same IEEE operations in
+     * the same order per disk as the scalar tail, so the results do not depend on the width. */
+    v2d lo_x = {INFINITY, INFINITY}, hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        v2d im = ld2(inv_m + i), ii = ld2(inv_i + i);
+        v2d fxi = ld2(fx + i), fyi = ld2(fy + i), tqi = ld2(tq + i);
+        v2d vxi = ld2(vx + i) + hdt * fxi * im;
+        v2d vyi = ld2(vy + i) + hdt * fyi * im;
+        v2d omi = ld2(w + i) + hdt * tqi * ii;
+        st2(vx + i, vxi);
+        st2(vy + i, vyi);
+        st2(w + i, omi);
+        /* Predicted end-of-step velocity, assuming the forces stay as they are. */
+        st2(px + i, vxi + hdt * fxi * im);
+        st2(py + i, vyi + hdt * fyi * im);
+        st2(pw + i, omi + hdt * tqi * ii);
+        v2d xi = ld2(x + i) + dt * vxi, yi = ld2(y + i) + dt * vyi;
+        st2(x + i, xi);
+        st2(y + i, yi);
+        st2(th + i, ld2(th + i) + dt * omi);
+        /* Bounding box of the displacements since the list was built (vt_neighbor.c). */
+        v2d dx = xi - ld2(xb + i), dy = yi - ld2(yb + i);
+        lo_x = sel2(dx < lo_x, dx, lo_x);
+        hi_x = sel2(dx > hi_x, dx, hi_x);
+        lo_y = sel2(dy < lo_y, dy, lo_y);
+        hi_y = sel2(dy > hi_y, dy, hi_y);
+    }
+    double lx = lo_x[0] < lo_x[1] ? lo_x[0] : lo_x[1], hx = hi_x[0] > hi_x[1] ? hi_x[0] : hi_x[1];
+    double ly = lo_y[0] < lo_y[1] ? lo_y[0] : lo_y[1], hy = hi_y[0] > hi_y[1] ? hi_y[0] : hi_y[1];
+    for (; i < n; i++) {
         double im = inv_m[i], ii = inv_i[i];
         double vxi = vx[i] + hdt * fx[i] * im;
         double vyi = vy[i] + hdt * fy[i] * im;
@@ -502,7 +554,6 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
         vx[i] = vxi;
         vy[i] = vyi;
         w[i] = omi;
-        /* Predicted end-of-step velocity, assuming the forces stay as they are. */
         px[i] = vxi + hdt * fx[i] * im;
         py[i] = vyi + hdt * fy[i] * im;
         pw[i] = omi + hdt * tq[i] * ii;
@@ -510,14 +561,13 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
         x[i] = xi;
         y[i] = yi;
         th[i] += dt * omi;
-        /* Bounding box of the displacements since the list was built (vt_neighbor.c). */
         double dx = xi - xb[i], dy = yi - yb[i];
-        lo_x = dx < lo_x ? dx : lo_x;
-        hi_x = dx > hi_x ? dx : hi_x;
-        lo_y = dy < lo_y ? dy : lo_y;
-        hi_y = dy > hi_y ? dy : hi_y;
+        lx = dx < lx ? dx : lx;
+        hx = dx > hx ? dx : hx;
+        ly = dy < ly ? dy : ly;
+        hy = dy > hy ? dy : hy;
     }
-    s->disp_diag2 = (hi_x - lo_x) * (hi_x - lo_x) + (hi_y - lo_y) * (hi_y - lo_y);
+    s->disp_diag2 = (hx - lx) * (hx - lx) + (hy - ly) * (hy - ly);
     s->step++;
     /* A product, not a running sum, so sample times stay exact over 10⁶ steps. */
     s->t = s->drive_on ? (double)(s->step + s->step0) * dt : 0.0;
@@ -528,15 +578,25 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     const double yhi = ylo + s->box_h;
     const double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
     const double *restrict a = s->a;
-    int escaped = -1;
-    for (int i = 0; i < n; i++) {
+    for (i = 0; i + 2 <= n; i += 2) {
+        v2d im = ld2(inv_m + i);
+        st2(vx + i, ld2(vx + i) + hdt * ld2(gx + i) * im);
+        st2(vy + i, ld2(vy + i) + hdt * ld2(gy + i) * im);
+        st2(w + i, ld2(w + i) + hdt * ld2(gt + i) * ld2(inv_i + i));
+    }
+    for (; i < n; i++) {
         vx[i] += hdt * gx[i] * inv_m[i];
         vy[i] += hdt * gy[i] * inv_m[i];
         w[i] += hdt * gt[i] * inv_i[i];
+    }
+    int escaped = -1;
+    for (i = 0; i < n; i++) {
         /* Written so that a NaN fails it too. */
         double yi = y[i], d = 2 * a[i];
-        if (!(yi + d >= ylo && yi - d <= yhi) && escaped < 0)
+        if (!(yi + d >= ylo && yi - d <= yhi)) {
             escaped = i;
+            break;
+        }
     }
     if (escaped >= 0 && (s->walls_on || !isfinite(s->y[escaped])))
         return escape_error(s, escaped, ylo, err);
