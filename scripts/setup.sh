@@ -11,6 +11,7 @@ packages=(
   libcairo2-dev libpango1.0-dev fonts-cmu fonts-dejavu-core
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   python3-numpy python3-scipy
+  munge slurmctld slurmd slurm-client parallel
 )
 missing=()
 for p in "${packages[@]}"; do
