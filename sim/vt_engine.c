@@ -400,7 +400,8 @@ static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
             const int j = nbj[k];
             const double dx = xi - x[j] - shift[k], dy = yi - y[j];
             const double r2 = dx * dx + dy * dy;
-            if (r2 >= sum2[k] && !active[k])
+            const int was_active = active[k];
+            if (!was_active && r2 >= sum2[k])
                 continue;
             const double aj = a[j];
             vt_sim_contact_geom g;
@@ -409,21 +410,29 @@ static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
             /* Over the step the disks moved with their half-step velocities. */
             double hvx = vx[i] - vx[j], hvy = vy[i] - vy[j];
             double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * om[i] + aj * om[j]);
-            contact_force cf;
-            if (g.overlap > 0 && active[k]) {
+            const double tx = -g.ny, ty = g.nx;
+            double fxv, fyv, ftv, gxv, gyv, gtv;
+            if (g.overlap > 0 && was_active) {
+                /* Ongoing: the step average is the end-of-step force (gn = fn, gt = ft). */
                 vt_sim_pair c = {.ds = hds[k], .fn = hfn[k]};
+                contact_force cf;
                 contact_ongoing(&L, &c, &g, vt_half, &cf);
                 hds[k] = c.ds;
                 hfn[k] = c.fn;
                 hft[k] = c.ft;
                 hvn[k] = c.vn;
+                contacts++;
+                fxv = gxv = cf.fn * g.nx + cf.ft * tx;
+                fyv = gyv = cf.fn * g.ny + cf.ft * ty;
+                ftv = gtv = cf.ft;
             } else {
                 double ox = dx - dt * hvx, oy = dy - dt * hvy;
                 double ov_prev = nb->sum[k] - sqrt(ox * ox + oy * oy);
                 /* Copies, so that g and the history stay in registers on the common path. */
                 const vt_sim_contact_geom ge = {.overlap = g.overlap, .vn = g.vn, .me = g.me};
-                vt_sim_pair c = {.active = active[k], .ds = hds[k], .fn = hfn[k], .ft = hft[k],
+                vt_sim_pair c = {.active = was_active, .ds = hds[k], .fn = hfn[k], .ft = hft[k],
                                  .vn = hvn[k]};
+                contact_force cf;
                 int touched = contact_edge(&L, &c, &ge, vt_half, ov_prev, &cf);
                 active[k] = (unsigned char)c.active;
                 hds[k] = c.ds;
@@ -432,23 +441,26 @@ static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
                 hvn[k] = c.vn;
                 if (!touched)
                     continue;
+                contacts += g.overlap > 0;
+                fxv = cf.fn * g.nx + cf.ft * tx;
+                fyv = cf.fn * g.ny + cf.ft * ty;
+                gxv = cf.gn * g.nx + cf.gt * tx;
+                gyv = cf.gn * g.ny + cf.gt * ty;
+                ftv = cf.ft;
+                gtv = cf.gt;
             }
-            contacts += g.overlap > 0;
-            double tx = -g.ny, ty = g.nx;
-            double fxv = cf.fn * g.nx + cf.ft * tx, fyv = cf.fn * g.ny + cf.ft * ty;
-            double gxv = cf.gn * g.nx + cf.gt * tx, gyv = cf.gn * g.ny + cf.gt * ty;
             fxi += fxv;
             fyi += fyv;
-            tqi -= ai * cf.ft;
+            tqi -= ai * ftv;
             gxi += gxv;
             gyi += gyv;
-            gti -= ai * cf.gt;
+            gti -= ai * gtv;
             fx[j] -= fxv;
             fy[j] -= fyv;
-            tq[j] -= aj * cf.ft;
+            tq[j] -= aj * ftv;
             gx[j] -= gxv;
             gy[j] -= gyv;
-            gt[j] -= aj * cf.gt;
+            gt[j] -= aj * gtv;
         }
         fx[i] += fxi;
         fy[i] += fyi;
