@@ -463,8 +463,9 @@ int vt_sweep_task_run(const char *sweep_dir, const char *tasks_path, int index, 
     vt_sweep_run_id(&p, &def, expect, sizeof expect);
     if (strcmp(expect, id)) {
         fprintf(stderr,
-                "vtube: error: %s: its options make the run %s, not %s: the list was made by a "
-                "vtube with other defaults; make it again with --emit-tasks\n",
+                "vtube: error: %s: its options make the run %s, not %s: the line was edited, or "
+                "the list was made by a vtube with other defaults; make it again with "
+                "--emit-tasks\n",
                 where, expect, id);
         return VT_EXIT_USAGE;
     }
