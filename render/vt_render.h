@@ -156,7 +156,7 @@ vt_status vt_render_png_sequence(const vt_render_job *job, const char *dir, vt_e
 typedef struct vt_render_movie_opts {
     int fps;                    /* frames per second of the movie (30) */
     int crf;                    /* libx264 constant rate factor, 0..51, lower is better (20) */
-    const char *preset;         /* libx264 preset ("veryfast") */
+    const char *preset;         /* libx264 preset ("superfast": fast; "veryfast" halves the size) */
 } vt_render_movie_opts;
 
 void vt_render_movie_opts_default(vt_render_movie_opts *m);

@@ -26,7 +26,7 @@ void vt_render_movie_opts_default(vt_render_movie_opts *m)
 {
     m->fps = 30;
     m->crf = 20;
-    m->preset = "veryfast";
+    m->preset = "superfast";
 }
 
 static const char *averr(int e, char *buf, size_t len)
