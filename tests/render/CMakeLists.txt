@@ -36,3 +36,13 @@ if(VT_SANITIZE)
   set_property(TEST render.frames render.images render.cli render.export render.movie APPEND
                PROPERTY ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
+
+# the renderer on a short real engine run (vtube run --frames-per-cycle 24)
+add_test(NAME render.real_run
+         COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/real_run_test.py $<TARGET_FILE:vtube>
+                 ${CMAKE_CURRENT_BINARY_DIR}/real_run_work)
+set_tests_properties(render.real_run PROPERTIES LABELS "movie;cli" TIMEOUT 120)
+if(VT_SANITIZE)
+  set_property(TEST render.real_run APPEND
+               PROPERTY ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
