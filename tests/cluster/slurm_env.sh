@@ -1,17 +1,44 @@
 # Sourced by the cluster tests: a single-node Slurm on loopback, all state under $VT_CL_DIR.
 # slurm_start DIR: munged, slurmctld -D and slurmd -D as root, with a fresh munge key and a
 # slurm.conf under DIR, on free loopback ports; exports SLURM_CONF. Returns 77 (with the reason
-# on stderr) when Slurm cannot start here, 1 on other failures. slurm_stop: stops the three
-# daemons by PID (call it from a trap).
+# on stderr) when Slurm cannot start here (1 instead with VT_REQUIRE_SLURM=1), 1 on other
+# failures. slurm_stop (call it from a trap): cancels the instance's jobs, stops the three
+# daemons by PID, then any slurmstepd of this instance that is left.
 
-slurm_skip() { echo "SKIP: $*" >&2; return 77; }
+slurm_skip() {
+    if [ "${VT_REQUIRE_SLURM:-0}" = 1 ]; then
+        echo "FAIL (VT_REQUIRE_SLURM=1): $*" >&2
+        return 1
+    fi
+    echo "SKIP: $*" >&2
+    return 77
+}
 
 free_port() {
     python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'
 }
 
+# The slurmstepd processes of this instance (they carry its SLURM_CONF in their environment).
+slurm_steps() {
+    local e p
+    for e in /proc/[0-9]*/environ; do
+        p=${e#/proc/}
+        p=${p%/environ}
+        [ "$(cat "/proc/$p/comm" 2>/dev/null)" = slurmstepd ] || continue
+        { tr '\0' '\n' <"$e"; } 2>/dev/null | grep -qxF "SLURM_CONF=$VT_CL_DIR/slurm.conf" && echo "$p"
+    done
+}
+
 slurm_stop() {
     local p
+    # Jobs of this instance first, so that none outlives the test.
+    if [ -n "${VT_CL_DIR:-}" ] && [ -n "${VT_CL_PIDS:-}" ] && [ "${SLURM_CONF:-}" = "$VT_CL_DIR/slurm.conf" ]; then
+        scancel --quiet --user="$(id -un)" 2>/dev/null || true
+        for _ in $(seq 50); do
+            [ -z "$(squeue -h 2>/dev/null)" ] && break
+            sleep 0.1
+        done
+    fi
     for p in ${VT_CL_PIDS:-}; do
         kill "$p" 2>/dev/null || true
     done
@@ -20,6 +47,13 @@ slurm_stop() {
         kill -9 "$p" 2>/dev/null || true
     done
     VT_CL_PIDS=
+    if [ -n "${VT_CL_DIR:-}" ]; then
+        for _ in $(seq 30); do
+            [ -z "$(slurm_steps)" ] && break
+            sleep 0.1
+        done
+        for p in $(slurm_steps); do kill -9 "$p" 2>/dev/null || true; done
+    fi
 }
 
 slurm_start() {
