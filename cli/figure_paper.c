@@ -239,14 +239,15 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma, double freq)
     if (n == 0)
         return vt_err_set(ctx->err, VT_EINVAL, "%s: no runs to draw", name), 1;
     vt_render_plot *p;
-    if (vt_render_plot_create(&p, VT_RENDER_PLOT_WIDTH_SINGLE, 4.0, 2, ctx->err))
+    if (vt_render_plot_create(&p, VT_RENDER_PLOT_WIDTH_SINGLE, 4.3, 2, ctx->err))
         return 1;
     vt_render_plot_panel *top = vt_render_plot_panel_at(p, 0), *bot = vt_render_plot_panel_at(p, 1);
+    vt_render_plot_panel_weight(bot, 1.2);
     vt_status st = vt_render_plot_xaxis(p, 0, 31, 0, "<i>H</i>", ctx->err);
     double qmax = max_finite(pts, n, VT_AN_SUM_Q);
     double tmax = max_finite(pts, n, VT_AN_SUM_TAU_MEAN);
     const double T = 1.0 / freq;
-    double qhi = qmax > 0 ? qmax * 1.35 : 1, thi = fmax(3.5 * T, tmax * 1.12);
+    double qhi = qmax > 0 ? qmax * 1.2 : 1, thi = fmax(3.5 * T, tmax * 1.12);
     if (st == VT_OK)
         st = vt_render_plot_yaxis(top, 0, qhi, 0, "<i>Q</i> (s<sup>\u22121</sup>)", ctx->err);
     if (st == VT_OK)
@@ -260,10 +261,11 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma, double freq)
         st = vt_render_plot_hline(bot, 3 * T, ref, "3<i>T</i>", ctx->err);
     if (st == VT_OK && thi > 4 * T)
         st = vt_render_plot_hline(bot, 4 * T, ref, "4<i>T</i>", ctx->err);
+    /* The legend goes below tau = T in panel (b), where the points never are. */
     if (st == VT_OK)
-        st = plot_by_mode(top, pts, n, VT_AN_SUM_Q, 1.0, 1, ctx->err);
+        st = plot_by_mode(top, pts, n, VT_AN_SUM_Q, 1.0, 0, ctx->err);
     if (st == VT_OK)
-        st = plot_by_mode(bot, pts, n, VT_AN_SUM_TAU_MEAN, 1.0, 0, ctx->err);
+        st = plot_by_mode(bot, pts, n, VT_AN_SUM_TAU_MEAN, 1.0, 1, ctx->err);
     char lab[128];
     int seeds = max_seeds(pts, n);
     snprintf(lab, sizeof lab, "(a)  <i>Γ</i> = %g, <i>f</i> = %g Hz", gamma, freq);
@@ -273,7 +275,7 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma, double freq)
              seeds > 1 ? ", mean ± s.d." : "");
     if (st == VT_OK)
         st = vt_render_plot_corner_text(bot, VT_RENDER_PLOT_UPPER_LEFT, lab, ctx->err);
-    vt_render_plot_legend(top, VT_RENDER_PLOT_UPPER_RIGHT);
+    vt_render_plot_legend(bot, VT_RENDER_PLOT_LOWER_RIGHT);
     if (st) {
         vt_render_plot_free(p);
         return 1;
