@@ -394,8 +394,8 @@ static void draw_info_static(vt_render_canvas *cv)
              sc->freq);
     text(cv, b.x, b.y, 30 * u, 1, INK, 0, 0, buf);
     snprintf(buf, sizeof buf,
-             "%u disks \xc2\xb7 amplitude %.3g cm \xc2\xb7 periodic width %g cm",
-             sc->n, sc->amplitude, sc->width);
+             "%u disk%s \xc2\xb7 amplitude %.3g cm \xc2\xb7 periodic width %g cm",
+             sc->n, sc->n == 1 ? "" : "s", sc->amplitude, sc->width);
     text(cv, b.x, b.y + 44 * u, 15 * u, 0, MUTED, 0, 0, buf);
 }
 

@@ -204,12 +204,14 @@ static void layout(vt_render_scene *sc)
     k = cell_w / sc->width;
     double img_w = fmin(cell_w, floor(0.5 * (avail_w - cell_w)));
     double box_w = cell_w + 2 * img_w;
-    sc->scene_box = (vt_render_rect){left, top, box_w, h};
+    /* when the width limited the scale, the panel shrinks to the lab frame, centred vertically */
+    double box_h = fmin(h, ceil(k * ext));
+    double box_y = top + floor(0.5 * (h - box_h));
+    sc->scene_box = (vt_render_rect){left, box_y, box_w, box_h};
     sc->k = k;
     sc->cell_x0 = left + img_w;
-    /* the lab frame sits on the panel's bottom edge (centred when the width limited the scale) */
-    sc->base_y = top + h - floor(0.5 * (h - k * ext));
-    sc->cell_box = (vt_render_rect){sc->cell_x0, top, cell_w, h};
+    sc->base_y = box_y + box_h;
+    sc->cell_box = (vt_render_rect){sc->cell_x0, box_y, cell_w, box_h};
 
     /* right of it: text, chart and legend, taking the width the lab frame leaves */
     double rx = left + box_w + round(60 * u), rw = W - m - rx;
