@@ -568,18 +568,18 @@ static int write_summaries(const char *dir, int quiet)
     return 0;
 }
 
-/* Append index to a compact list "1-3,7" in buf. */
-static void add_range(char *buf, size_t size, int *start, int *prev, int index, int flush)
+/* Add index to a compact list "1-3,7" (in Slurm's --array syntax); flush ends the last range. */
+static void add_range(strbuf *b, int *start, int *prev, int index, int flush)
 {
     if (!flush && *start && index == *prev + 1) {
         *prev = index;
         return;
     }
     if (*start) {
-        size_t l = strlen(buf);
-        if (l < size)
-            snprintf(buf + l, size - l, *start == *prev ? "%s%d" : "%s%d-%d", l ? "," : "",
-                     *start, *prev);
+        char r[64];
+        snprintf(r, sizeof r, *start == *prev ? "%s%d" : "%s%d-%d", b->n ? "," : "", *start,
+                 *prev);
+        sb_add(b, r);
     }
     *start = *prev = flush ? 0 : index;
 }
@@ -611,7 +611,7 @@ int vt_sweep_collect(const char *sweep_dir, const char *tasks_path, int quiet)
         return VT_EXIT_FAIL;
     int rc = write_summaries(sweep_dir, quiet);
     size_t complete = 0, n_failed = 0, n_missing = 0;
-    char redo[8192] = "";
+    strbuf redo = {0};
     int start = 0, prev = 0;
     for (size_t i = 0; i < t.n; i++) {
         char id[160], path[4600];
@@ -620,7 +620,7 @@ int vt_sweep_collect(const char *sweep_dir, const char *tasks_path, int quiet)
             fprintf(stderr, "vtube: error: %s: line %d has no run id\n", tpath, index);
             rc = VT_EXIT_FAIL;
             n_missing++;
-            add_range(redo, sizeof redo, &start, &prev, index, 0);
+            add_range(&redo, &start, &prev, index, 0);
             continue;
         }
         snprintf(path, sizeof path, "%s/runs/%s/analysis.json", sweep_dir, id);
@@ -628,7 +628,7 @@ int vt_sweep_collect(const char *sweep_dir, const char *tasks_path, int quiet)
             complete++;
             continue;
         }
-        add_range(redo, sizeof redo, &start, &prev, index, 0);
+        add_range(&redo, &start, &prev, index, 0);
         snprintf(path, sizeof path, "%s/failed/%s.txt", sweep_dir, id);
         FILE *f = fopen(path, "r");
         if (f) {
@@ -649,19 +649,21 @@ int vt_sweep_collect(const char *sweep_dir, const char *tasks_path, int quiet)
             n_missing++;
         }
     }
-    add_range(redo, sizeof redo, &start, &prev, 0, 1);
+    add_range(&redo, &start, &prev, 0, 1);
     size_t n = t.n;
     task_list_free(&t);
     if (!quiet)
         printf("collect %s: %zu of %zu tasks complete, %zu failed, %zu missing\n", sweep_dir,
                complete, n, n_failed, n_missing);
     if (n_failed || n_missing) {
-        printf("tasks to run again: %s\n", redo);
+        printf("tasks to run again: %s\n", redo.oom ? "(out of memory)" : redo.s);
         fflush(stdout);
         vt_cli_failf("%zu of %zu tasks are not complete: submit them again (complete tasks are "
                      "skipped), then collect again",
                      n_failed + n_missing, n);
+        free(redo.s);
         return VT_EXIT_FAIL;
     }
+    free(redo.s);
     return rc;
 }
