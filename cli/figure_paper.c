@@ -261,21 +261,20 @@ static int fig_qtau(fig_ctx *ctx, const char *name, double gamma, double freq)
         st = vt_render_plot_hline(bot, 3 * T, ref, "3<i>T</i>", ctx->err);
     if (st == VT_OK && thi > 4 * T)
         st = vt_render_plot_hline(bot, 4 * T, ref, "4<i>T</i>", ctx->err);
-    /* The legend goes below tau = T in panel (b), where the points never are. */
+    /* The legend goes in the corner of panel (b) that hides the fewest points. */
     if (st == VT_OK)
         st = plot_by_mode(top, pts, n, VT_AN_SUM_Q, 1.0, 0, ctx->err);
     if (st == VT_OK)
         st = plot_by_mode(bot, pts, n, VT_AN_SUM_TAU_MEAN, 1.0, 1, ctx->err);
     char lab[128];
     int seeds = max_seeds(pts, n);
-    snprintf(lab, sizeof lab, "(a)  <i>Γ</i> = %g, <i>f</i> = %g Hz", gamma, freq);
+    snprintf(lab, sizeof lab, "(a)  <i>Γ</i> = %g, <i>f</i> = %g Hz, %d seed%s", gamma, freq,
+             seeds, seeds == 1 ? "" : "s");
     if (st == VT_OK)
         st = vt_render_plot_corner_text(top, VT_RENDER_PLOT_UPPER_LEFT, lab, ctx->err);
-    snprintf(lab, sizeof lab, "(b)  %d seed%s%s", seeds, seeds == 1 ? "" : "s",
-             seeds > 1 ? ", mean ± s.d." : "");
     if (st == VT_OK)
-        st = vt_render_plot_corner_text(bot, VT_RENDER_PLOT_UPPER_LEFT, lab, ctx->err);
-    vt_render_plot_legend(bot, VT_RENDER_PLOT_LOWER_RIGHT);
+        st = vt_render_plot_corner_text(bot, VT_RENDER_PLOT_UPPER_LEFT, "(b)", ctx->err);
+    vt_render_plot_legend(bot, VT_RENDER_PLOT_AUTO);
     if (st) {
         vt_render_plot_free(p);
         return 1;

@@ -514,8 +514,51 @@ static void label_extent(draw_ctx *d, const vt_render_plot_ticks *t, double *w, 
 
 /* ---- legend ---- */
 
-static void draw_legend(draw_ctx *d, const vt_render_plot_panel *pa, double l, double r,
-                        double t, double b)
+/* How much of the panel's content a legend box at (x0, y0, w, h) would cover: data points and
+ * segment midpoints inside it, and a heavy penalty for a corner text in the same corner. */
+static double legend_cost(draw_ctx *d, const vt_render_plot_panel *pa, const mapping *mx,
+                          const mapping *my, double x0, double y0, double w, double h)
+{
+    double cost = 0;
+    double l = mx->a, r = mx->b, t = my->b, b = my->a;
+    for (size_t k = 0; k < pa->n_items; k++) {
+        const plot_item *it = &pa->items[k];
+        if (it->kind == PLOT_CORNER_TEXT) {
+            /* The text's box, as placed by the corner-text drawing below. */
+            text_box tb = measure(d, it->text, 1.0);
+            int right = it->corner == VT_RENDER_PLOT_UPPER_RIGHT ||
+                        it->corner == VT_RENDER_PLOT_LOWER_RIGHT;
+            int upper = it->corner == VT_RENDER_PLOT_UPPER_RIGHT ||
+                        it->corner == VT_RENDER_PLOT_UPPER_LEFT;
+            double tx = right ? r - 5 - tb.w : l + 5, ty = upper ? t + 4 : b - 4 - tb.h;
+            if (tx < x0 + w + 4 && x0 < tx + tb.w + 4 && ty < y0 + h + 2 && y0 < ty + tb.h + 2)
+                cost += 1e6;
+            continue;
+        }
+        if (it->kind != PLOT_LINE && it->kind != PLOT_ERRORBARS)
+            continue;
+        for (size_t j = 0; j < it->n; j++) {
+            double px = map(mx, it->x[j]), py = map(my, it->y[j]);
+            for (int half = 0; half < 2; half++) {
+                if (half && j + 1 < it->n) {
+                    /* the midpoint of the segment to the next point */
+                    double qx = map(mx, it->x[j + 1]), qy = map(my, it->y[j + 1]);
+                    px = 0.5 * (px + qx);
+                    py = 0.5 * (py + qy);
+                } else if (half) {
+                    break;
+                }
+                if (isfinite(px) && isfinite(py) && px >= x0 - 3 && px <= x0 + w + 3 &&
+                    py >= y0 - 3 && py <= y0 + h + 3)
+                    cost += 1;
+            }
+        }
+    }
+    return cost;
+}
+
+static void draw_legend(draw_ctx *d, const vt_render_plot_panel *pa, const mapping *mx,
+                        const mapping *my, double l, double r, double t, double b)
 {
     int n = 0;
     double wmax = 0, row = d->fs * 1.25;
@@ -528,12 +571,26 @@ static void draw_legend(draw_ctx *d, const vt_render_plot_panel *pa, double l, d
         return;
     double sample = 14.0, gap = 3.0, inset = 5.0;
     double bw = sample + gap + wmax, bh = n * row;
-    int right = pa->legend_corner == VT_RENDER_PLOT_UPPER_RIGHT ||
-                pa->legend_corner == VT_RENDER_PLOT_LOWER_RIGHT;
-    int upper = pa->legend_corner == VT_RENDER_PLOT_UPPER_RIGHT ||
-                pa->legend_corner == VT_RENDER_PLOT_UPPER_LEFT;
-    double x0 = right ? r - inset - bw : l + inset + 2;
-    double y0 = upper ? t + inset : b - inset - bh;
+    /* The asked corner, or with VT_RENDER_PLOT_AUTO the one covering the least data
+     * (ties in the order upper right, upper left, lower right, lower left). */
+    vt_render_plot_corner order[4] = {VT_RENDER_PLOT_UPPER_RIGHT, VT_RENDER_PLOT_UPPER_LEFT,
+                                      VT_RENDER_PLOT_LOWER_RIGHT, VT_RENDER_PLOT_LOWER_LEFT};
+    int n_try = pa->legend_corner == VT_RENDER_PLOT_AUTO ? 4 : 1;
+    if (n_try == 1)
+        order[0] = pa->legend_corner;
+    double x0 = 0, y0 = 0, best = INFINITY;
+    for (int c = 0; c < n_try; c++) {
+        int right = order[c] == VT_RENDER_PLOT_UPPER_RIGHT || order[c] == VT_RENDER_PLOT_LOWER_RIGHT;
+        int upper = order[c] == VT_RENDER_PLOT_UPPER_RIGHT || order[c] == VT_RENDER_PLOT_UPPER_LEFT;
+        double bx = right ? r - inset - bw : l + inset + 2;
+        double by = upper ? t + inset : b - inset - bh;
+        double cost = n_try > 1 ? legend_cost(d, pa, mx, my, bx, by, bw, bh) : 0;
+        if (cost < best) {
+            best = cost;
+            x0 = bx;
+            y0 = by;
+        }
+    }
     int i = 0;
     for (size_t k = 0; k < pa->n_items; k++) {
         const plot_item *it = &pa->items[k];
@@ -838,7 +895,7 @@ vt_status vt_render_plot_draw_(vt_render_plot *p, cairo_t *cr, vt_err *err)
             }
         }
         if (pa->legend_on)
-            draw_legend(&d, pa, l, r, t, b);
+            draw_legend(&d, pa, &mx, &my, l, r, t, b);
     }
     free(tk);
     if (st == VT_OK && cairo_status(cr) != CAIRO_STATUS_SUCCESS)

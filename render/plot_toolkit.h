@@ -44,7 +44,8 @@ typedef enum vt_render_plot_corner {
     VT_RENDER_PLOT_UPPER_RIGHT = 0,
     VT_RENDER_PLOT_UPPER_LEFT,
     VT_RENDER_PLOT_LOWER_RIGHT,
-    VT_RENDER_PLOT_LOWER_LEFT
+    VT_RENDER_PLOT_LOWER_LEFT,
+    VT_RENDER_PLOT_AUTO /* legends only: the corner that covers the least data */
 } vt_render_plot_corner;
 
 typedef struct vt_render_plot_style {
