@@ -63,6 +63,7 @@ void vt_sim_free(vt_sim *s)
     free(s->wall_hi);
     vt_sim_list_free(&s->nb);
     vt_sim_list_free(&s->nb_old);
+    vt_sim_kernel_touch_free(&s->touch);
     free(s->cell_head);
     free(s->cell_next);
     free(s->cell_xw);
@@ -155,6 +156,7 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->box_h = p->box_height;
     s->shear_truncate = p->shear == VT_SIM_SHEAR_TRUNCATE;
     s->walls_on = 1;
+    s->use_avx2 = vt_sim_kernel_avx2_supported();
     /* The drive starts a quarter cycle before t = 0, at the plate's lowest point where its
      * velocity is zero, so the resting pile is not kicked by a jump of the plate velocity. */
     long sps;
@@ -362,12 +364,204 @@ static int wall_contact(vt_sim *s, int i, int side, double yp, double vp)
     return g.overlap > 0;
 }
 
+/* What one touching pair adds to the sums of its two disks: force on i at the end of the step
+ * and averaged over it, and the shear force whose torques are −a F_s. */
+typedef struct pair_out {
+    double fxv, fyv, ftv, gxv, gyv, gtv;
+} pair_out;
+
+/* List entry k (row i, separation dx, dy) that overlaps or was active, through the scalar law.
+ * Returns 0 when it contributes nothing; counts it in *contacts when it overlaps. */
+static inline int pair_force(vt_sim *s, const law_consts *L, int i, int k, double dx, double dy,
+                             int *contacts, pair_out *o)
+{
+    const vt_sim_list *nb = &s->nb;
+    const int j = nb->j[k], was_active = nb->active[k];
+    const double ai = s->a[i], aj = s->a[j];
+    vt_sim_contact_geom g;
+    vt_sim_contact_pair_geom(&g, dx, dy, ai, aj, s->px[i] - s->px[j], s->py[i] - s->py[j],
+                             s->pw[i], s->pw[j], nb->me[k]);
+    /* Over the step the disks moved with their half-step velocities. */
+    double hvx = s->vx[i] - s->vx[j], hvy = s->vy[i] - s->vy[j];
+    double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * s->w[i] + aj * s->w[j]);
+    const double tx = -g.ny, ty = g.nx;
+    if (g.overlap > 0 && was_active) {
+        /* Ongoing: the step average is the end-of-step force (gn = fn, gt = ft). */
+        vt_sim_pair c = {.ds = nb->ds[k], .fn = nb->fn[k]};
+        contact_force cf;
+        contact_ongoing(L, &c, &g, vt_half, &cf);
+        nb->ds[k] = c.ds;
+        nb->fn[k] = c.fn;
+        nb->ft[k] = c.ft;
+        nb->vn[k] = c.vn;
+        (*contacts)++;
+        o->fxv = o->gxv = cf.fn * g.nx + cf.ft * tx;
+        o->fyv = o->gyv = cf.fn * g.ny + cf.ft * ty;
+        o->ftv = o->gtv = cf.ft;
+        return 1;
+    }
+    double ox = dx - L->dt * hvx, oy = dy - L->dt * hvy;
+    double ov_prev = nb->sum[k] - sqrt(ox * ox + oy * oy);
+    /* Copies, so that g and the history stay in registers on the common path. */
+    const vt_sim_contact_geom ge = {.overlap = g.overlap, .vn = g.vn, .me = g.me};
+    vt_sim_pair c = {.active = was_active, .ds = nb->ds[k], .fn = nb->fn[k], .ft = nb->ft[k],
+                     .vn = nb->vn[k]};
+    contact_force cf;
+    int touched = contact_edge(L, &c, &ge, vt_half, ov_prev, &cf);
+    nb->active[k] = (unsigned char)c.active;
+    nb->ds[k] = c.ds;
+    nb->fn[k] = c.fn;
+    nb->ft[k] = c.ft;
+    nb->vn[k] = c.vn;
+    if (!touched)
+        return 0;
+    *contacts += g.overlap > 0;
+    o->fxv = cf.fn * g.nx + cf.ft * tx;
+    o->fyv = cf.fn * g.ny + cf.ft * ty;
+    o->gxv = cf.gn * g.nx + cf.gt * tx;
+    o->gyv = cf.gn * g.ny + cf.gt * ty;
+    o->ftv = cf.ft;
+    o->gtv = cf.gt;
+    return 1;
+}
+
+/* The disk–disk forces, row by row in list order: disk i's sums stay in registers over its row
+ * and are added to its totals at the row's end, j's totals take each pair at once. Returns the
+ * number of overlapping pairs. */
+static int pair_forces_scalar(vt_sim *s, const law_consts *L)
+{
+    const int n = s->n;
+    int contacts = 0;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+    const vt_sim_list *nb = &s->nb;
+    const int *restrict nbj = nb->j, *restrict start = nb->start;
+    const double *restrict shift = nb->shift, *restrict sum2 = nb->sum2;
+    const unsigned char *restrict active = nb->active;
+    for (int i = 0; i < n; i++) {
+        const double xi = x[i], yi = y[i], ai = a[i];
+        double fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
+        const int end = start[i + 1];
+        for (int k = start[i]; k < end; k++) {
+            const int j = nbj[k];
+            const double dx = xi - x[j] - shift[k], dy = yi - y[j];
+            const double r2 = dx * dx + dy * dy;
+            if (!active[k] && r2 >= sum2[k])
+                continue;
+            pair_out o;
+            if (!pair_force(s, L, i, k, dx, dy, &contacts, &o))
+                continue;
+            const double aj = a[j];
+            fxi += o.fxv;
+            fyi += o.fyv;
+            tqi -= ai * o.ftv;
+            gxi += o.gxv;
+            gyi += o.gyv;
+            gti -= ai * o.gtv;
+            fx[j] -= o.fxv;
+            fy[j] -= o.fyv;
+            tq[j] -= aj * o.ftv;
+            gx[j] -= o.gxv;
+            gy[j] -= o.gyv;
+            gt[j] -= aj * o.gtv;
+        }
+        fx[i] += fxi;
+        fy[i] += fyi;
+        tq[i] += tqi;
+        gx[i] += gxi;
+        gy[i] += gyi;
+        gt[i] += gti;
+    }
+    return contacts;
+}
+
+/* The same sums with the selection and the ongoing law done 4 pairs at a time by the AVX2 kernel;
+ * contacts that begin or end take the scalar path. Same operations in the same order as
+ * pair_forces_scalar: rows with nothing touching add zero to their totals there, which changes
+ * nothing (a total is never −0: it starts at +0 or −m g and only exact cancellation gives 0). */
+static int pair_forces_avx2(vt_sim *s, const law_consts *L)
+{
+    const int m = vt_sim_kernel_avx2_select(s);
+    vt_sim_kernel_avx2_ongoing(s, m);
+    const vt_sim_touch *t = &s->touch;
+    const vt_sim_list *nb = &s->nb;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+    int contacts = 0, cur = -1;
+    double ai = 0, fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
+    for (int c = 0; c < m; c++) {
+        const int i = t->i[c], j = t->j[c], k = t->k[c];
+        if (i != cur) {
+            if (cur >= 0) {
+                fx[cur] += fxi;
+                fy[cur] += fyi;
+                tq[cur] += tqi;
+                gx[cur] += gxi;
+                gy[cur] += gyi;
+                gt[cur] += gti;
+            }
+            cur = i;
+            ai = a[i];
+            fxi = fyi = tqi = gxi = gyi = gti = 0;
+        }
+        if (t->act[c] && t->ov[c] > 0) {
+            /* Ongoing: the kernel's results are those of contact_ongoing. */
+            nb->ds[k] = t->ds[c];
+            nb->fn[k] = t->fn[c];
+            nb->ft[k] = t->ft[c];
+            nb->vn[k] = t->vn[c];
+            contacts++;
+            const double fxv = t->fxv[c], fyv = t->fyv[c], tai = t->tai[c], taj = t->taj[c];
+            fxi += fxv;
+            fyi += fyv;
+            tqi -= tai;
+            gxi += fxv;
+            gyi += fyv;
+            gti -= tai;
+            fx[j] -= fxv;
+            fy[j] -= fyv;
+            tq[j] -= taj;
+            gx[j] -= fxv;
+            gy[j] -= fyv;
+            gt[j] -= taj;
+            continue;
+        }
+        pair_out o;
+        const double dx = x[i] - x[j] - nb->shift[k], dy = y[i] - y[j];
+        if (!pair_force(s, L, i, k, dx, dy, &contacts, &o))
+            continue;
+        const double aj = a[j];
+        fxi += o.fxv;
+        fyi += o.fyv;
+        tqi -= ai * o.ftv;
+        gxi += o.gxv;
+        gyi += o.gyv;
+        gti -= ai * o.gtv;
+        fx[j] -= o.fxv;
+        fy[j] -= o.fyv;
+        tq[j] -= aj * o.ftv;
+        gx[j] -= o.gxv;
+        gy[j] -= o.gyv;
+        gt[j] -= aj * o.gtv;
+    }
+    if (cur >= 0) {
+        fx[cur] += fxi;
+        fy[cur] += fyi;
+        tq[cur] += tqi;
+        gx[cur] += gxi;
+        gy[cur] += gyi;
+        gt[cur] += gti;
+    }
+    return contacts;
+}
+
 /* Forces at the current positions, with the bottom plate at ylo moving with vlo; predicted
  * velocities in px, py, pw. */
 static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
 {
     const int n = s->n;
-    const double dt = s->dt;
     if (vt_sim_neighbor_needs_rebuild(s)) {
         vt_status st = vt_sim_neighbor_build(s, err);
         if (st != VT_OK)
@@ -381,94 +575,12 @@ static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
         fy[i] = gy[i] = -s->m[i] * s->g;
         tq[i] = gt[i] = 0;
     }
-    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
-    const double *restrict px = s->px, *restrict py = s->py, *restrict pw = s->pw;
-    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict om = s->w;
     const law_consts L = law_of(s);
-    const vt_sim_list *nb = &s->nb;
-    const int *restrict nbj = nb->j, *restrict start = nb->start;
-    const double *restrict shift = nb->shift, *restrict sum2 = nb->sum2;
-    unsigned char *restrict active = nb->active;
-    double *restrict hds = nb->ds, *restrict hfn = nb->fn, *restrict hft = nb->ft,
-                     *restrict hvn = nb->vn;
-    for (int i = 0; i < n; i++) {
-        const double xi = x[i], yi = y[i], ai = a[i];
-        /* Disk i's sums stay in registers over its row. */
-        double fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
-        const int end = start[i + 1];
-        for (int k = start[i]; k < end; k++) {
-            const int j = nbj[k];
-            const double dx = xi - x[j] - shift[k], dy = yi - y[j];
-            const double r2 = dx * dx + dy * dy;
-            const int was_active = active[k];
-            if (!was_active && r2 >= sum2[k])
-                continue;
-            const double aj = a[j];
-            vt_sim_contact_geom g;
-            vt_sim_contact_pair_geom(&g, dx, dy, ai, aj, px[i] - px[j], py[i] - py[j], pw[i],
-                                     pw[j], nb->me[k]);
-            /* Over the step the disks moved with their half-step velocities. */
-            double hvx = vx[i] - vx[j], hvy = vy[i] - vy[j];
-            double vt_half = (-hvx * g.ny + hvy * g.nx) - (ai * om[i] + aj * om[j]);
-            const double tx = -g.ny, ty = g.nx;
-            double fxv, fyv, ftv, gxv, gyv, gtv;
-            if (g.overlap > 0 && was_active) {
-                /* Ongoing: the step average is the end-of-step force (gn = fn, gt = ft). */
-                vt_sim_pair c = {.ds = hds[k], .fn = hfn[k]};
-                contact_force cf;
-                contact_ongoing(&L, &c, &g, vt_half, &cf);
-                hds[k] = c.ds;
-                hfn[k] = c.fn;
-                hft[k] = c.ft;
-                hvn[k] = c.vn;
-                contacts++;
-                fxv = gxv = cf.fn * g.nx + cf.ft * tx;
-                fyv = gyv = cf.fn * g.ny + cf.ft * ty;
-                ftv = gtv = cf.ft;
-            } else {
-                double ox = dx - dt * hvx, oy = dy - dt * hvy;
-                double ov_prev = nb->sum[k] - sqrt(ox * ox + oy * oy);
-                /* Copies, so that g and the history stay in registers on the common path. */
-                const vt_sim_contact_geom ge = {.overlap = g.overlap, .vn = g.vn, .me = g.me};
-                vt_sim_pair c = {.active = was_active, .ds = hds[k], .fn = hfn[k], .ft = hft[k],
-                                 .vn = hvn[k]};
-                contact_force cf;
-                int touched = contact_edge(&L, &c, &ge, vt_half, ov_prev, &cf);
-                active[k] = (unsigned char)c.active;
-                hds[k] = c.ds;
-                hfn[k] = c.fn;
-                hft[k] = c.ft;
-                hvn[k] = c.vn;
-                if (!touched)
-                    continue;
-                contacts += g.overlap > 0;
-                fxv = cf.fn * g.nx + cf.ft * tx;
-                fyv = cf.fn * g.ny + cf.ft * ty;
-                gxv = cf.gn * g.nx + cf.gt * tx;
-                gyv = cf.gn * g.ny + cf.gt * ty;
-                ftv = cf.ft;
-                gtv = cf.gt;
-            }
-            fxi += fxv;
-            fyi += fyv;
-            tqi -= ai * ftv;
-            gxi += gxv;
-            gyi += gyv;
-            gti -= ai * gtv;
-            fx[j] -= fxv;
-            fy[j] -= fyv;
-            tq[j] -= aj * ftv;
-            gx[j] -= gxv;
-            gy[j] -= gyv;
-            gt[j] -= aj * gtv;
-        }
-        fx[i] += fxi;
-        fy[i] += fyi;
-        tq[i] += tqi;
-        gx[i] += gxi;
-        gy[i] += gyi;
-        gt[i] += gti;
-    }
+    if (s->use_avx2)
+        contacts = pair_forces_avx2(s, &L);
+    else
+        contacts = pair_forces_scalar(s, &L);
+    const double *restrict y = s->y, *restrict a = s->a;
     if (s->walls_on) {
         const double yhi = ylo + s->box_h;
         for (int i = 0; i < n; i++) {

@@ -19,6 +19,7 @@ typedef struct vt_sim_pair {
  * the other arrays are touched only for the pairs in contact. */
 typedef struct vt_sim_list {
     int *start;            /* [n + 1] row starts */
+    int *i;                /* row of each entry (for the flat loop of the AVX2 kernel) */
     int *j;                /* partner disk */
     unsigned char *active; /* overlap was positive at the end of the last step */
     double *shift;         /* periodic image: the separation is x_i − x_j − shift */
@@ -26,8 +27,23 @@ typedef struct vt_sim_list {
     double *sum;           /* a_i + a_j, cm */
     double *me;            /* effective mass m_i m_j / (m_i + m_j), g */
     double *ds, *fn, *ft, *vn; /* contact history, as in vt_sim_pair */
-    int cap;               /* entries allocated */
+    int cap;               /* entries allocated (the arrays hold 4 more, see VT_SIM_LIST_PAD) */
 } vt_sim_list;
+
+/* Entries past the end of the list that the build fills with a harmless pair (i = j = 0,
+ * shift = sum2 = 0, inactive), so that 4-wide loads and gathers may run over the end. */
+#define VT_SIM_LIST_PAD 4
+
+/* The list entries that overlap or were active at one step, in list order, and the ongoing-
+ * contact law evaluated for each of them 4 at a time (vt_kernel_avx2.c). Sized with the list. */
+typedef struct vt_sim_touch {
+    int *k, *i, *j, *act;  /* entry, its two disks, and whether it was active */
+    double *ov;            /* overlap at the end of the step, cm */
+    double *fxv, *fyv;     /* force on i of an ongoing contact, dyn */
+    double *tai, *taj;     /* a_i F_s and a_j F_s, dyn cm */
+    double *ds, *fn, *ft, *vn; /* the contact's new history, as in vt_sim_list */
+    int cap;
+} vt_sim_touch;
 
 struct vt_sim {
     vt_sim_params p;       /* parameters as given */
@@ -46,6 +62,9 @@ struct vt_sim {
     vt_sim_pair *wall_hi;  /* [n] contact with the top plate */
     /* neighbour list and the previous one, whose histories a rebuild carries over */
     vt_sim_list nb, nb_old;
+    vt_sim_touch touch;    /* scratch of the AVX2 force kernel */
+    int use_avx2;          /* 1: forces through the AVX2 kernel (CPU checked at creation); the
+                              scalar loop gives the same bits */
     int *tmp_i, *tmp_j;    /* candidate pairs while building */
     int tmp_cap;
     /* cell grid used to build the list */
@@ -77,5 +96,18 @@ struct vt_sim {
 vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err);
 void vt_sim_list_free(vt_sim_list *l);
 int vt_sim_neighbor_needs_rebuild(const vt_sim *s);
+
+/* The AVX2 force kernel (vt_kernel_avx2.c). */
+int vt_sim_kernel_avx2_supported(void);
+/* Room in s->touch for every entry of the list. */
+int vt_sim_kernel_touch_reserve(vt_sim_touch *t, int entries);
+void vt_sim_kernel_touch_free(vt_sim_touch *t);
+/* The entries that overlap or were active into s->touch; returns their number. */
+int vt_sim_kernel_avx2_select(vt_sim *s);
+/* The ongoing-contact law (contact_ongoing in vt_engine.c, operation for operation) for the
+ * first m touches: ov, fxv, fyv, tai, taj and the new history. Touches that are not ongoing
+ * (not active, or no longer overlapping) get meaningless values and go through the scalar
+ * edge code. */
+void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m);
 
 #endif

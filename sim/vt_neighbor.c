@@ -67,6 +67,7 @@ static int grow_int(int **p, int need, int *cap)
 void vt_sim_list_free(vt_sim_list *l)
 {
     free(l->start);
+    free(l->i);
     free(l->j);
     free(l->active);
     double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me, &l->ds, &l->fn, &l->ft, &l->vn};
@@ -75,19 +76,23 @@ void vt_sim_list_free(vt_sim_list *l)
     memset(l, 0, sizeof *l);
 }
 
-/* Room for `need` entries in every array of the list (contents are not kept). */
+/* Room for `need` entries (and the padding) in every array of the list (contents are not kept). */
 static int list_reserve(vt_sim_list *l, int need)
 {
-    if (need <= l->cap)
+    if (l->j && need <= l->cap)
         return 0;
     int nc = l->cap ? l->cap : 64;
     while (nc < need)
         nc *= 2;
-    size_t un = (size_t)nc;
+    size_t un = (size_t)nc + VT_SIM_LIST_PAD;
     int *j = realloc(l->j, un * sizeof *j);
     if (!j)
         return -1;
     l->j = j;
+    int *ri = realloc(l->i, un * sizeof *ri);
+    if (!ri)
+        return -1;
+    l->i = ri;
     unsigned char *act = realloc(l->active, un);
     if (!act)
         return -1;
@@ -215,7 +220,7 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
         int have_old = s->rebuilds > 0 && !s->nb_stale;
         if (!L->start && !(L->start = malloc((size_t)(n + 1) * sizeof *L->start)))
             goto oom;
-        if (list_reserve(L, count))
+        if (list_reserve(L, count) || vt_sim_kernel_touch_reserve(&s->touch, count))
             goto oom;
         int *restrict start = L->start, *restrict lj = L->j;
         memset(start, 0, (size_t)(n + 1) * sizeof *start);
@@ -242,6 +247,7 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
             int b = have_old ? O->start[i] : 0, b1 = have_old ? O->start[i + 1] : 0;
             for (int e = r0; e < r1; e++) {
                 const int j = lj[e];
+                L->i[e] = i;
                 const double sum = a[i] + a[j];
                 L->sum[e] = sum;
                 L->sum2[e] = sum * sum;
@@ -260,6 +266,16 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
                     L->ds[e] = L->fn[e] = L->ft[e] = L->vn[e] = 0;
                 }
             }
+        }
+    }
+    {
+        /* Padding entries: disk 0 against itself at no distance, inactive, never selected. */
+        vt_sim_list *L = &s->nb;
+        for (int e = count; e < count + VT_SIM_LIST_PAD; e++) {
+            L->i[e] = L->j[e] = 0;
+            L->active[e] = 0;
+            L->shift[e] = L->sum2[e] = L->sum[e] = L->me[e] = 0;
+            L->ds[e] = L->fn[e] = L->ft[e] = L->vn[e] = 0;
         }
     }
     memcpy(s->xb, s->x, (size_t)n * sizeof *s->x);

@@ -1,0 +1,244 @@
+/* The AVX2 part of the force loop: selecting the list entries that touch, and the ongoing-contact
+ * law 4 contacts at a time.
+ *
+ * Bit for bit the scalar code: every lane performs the IEEE operations of compute_forces and
+ * contact_ongoing (vt_engine.c, which call the law of vt_contact.h) in the same order, with no
+ * FMA (target "avx2" only, -ffp-contract=off), so a lane's sqrt, division, products and sums are
+ * those of the scalar code. The forces are summed afterwards by the scalar loop in list order, so
+ * the summation order does not change either. Only compiled into functions marked for AVX2 and
+ * called when the CPU has it (vt_sim_kernel_avx2_supported). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "vt_engine.h"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define VT_HAVE_AVX2_KERNEL 1
+#endif
+
+static void touch_clear(vt_sim_touch *t)
+{
+    int **ip[] = {&t->k, &t->i, &t->j, &t->act};
+    for (size_t q = 0; q < sizeof ip / sizeof ip[0]; q++) {
+        free(*ip[q]);
+        *ip[q] = NULL;
+    }
+    double **dp[] = {&t->ov, &t->fxv, &t->fyv, &t->tai, &t->taj, &t->ds, &t->fn, &t->ft, &t->vn};
+    for (size_t q = 0; q < sizeof dp / sizeof dp[0]; q++) {
+        free(*dp[q]);
+        *dp[q] = NULL;
+    }
+    t->cap = 0;
+}
+
+void vt_sim_kernel_touch_free(vt_sim_touch *t)
+{
+    touch_clear(t);
+}
+
+int vt_sim_kernel_touch_reserve(vt_sim_touch *t, int entries)
+{
+    if (t->k && entries <= t->cap)
+        return 0;
+    int nc = t->cap ? t->cap : 64;
+    while (nc < entries)
+        nc *= 2;
+    /* 4 lanes of slack: the selection stores 4 at a time, the law runs over whole groups. */
+    size_t un = (size_t)nc + VT_SIM_LIST_PAD;
+    touch_clear(t);
+    int **ip[] = {&t->k, &t->i, &t->j, &t->act};
+    for (size_t q = 0; q < sizeof ip / sizeof ip[0]; q++)
+        if (!(*ip[q] = malloc(un * sizeof(int))))
+            return -1;
+    double **dp[] = {&t->ov, &t->fxv, &t->fyv, &t->tai, &t->taj, &t->ds, &t->fn, &t->ft, &t->vn};
+    for (size_t q = 0; q < sizeof dp / sizeof dp[0]; q++)
+        if (!(*dp[q] = malloc(un * sizeof(double))))
+            return -1;
+    t->cap = nc;
+    return 0;
+}
+
+#ifdef VT_HAVE_AVX2_KERNEL
+
+int vt_sim_kernel_avx2_supported(void)
+{
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2");
+}
+
+/* Byte shuffles that pack the 32-bit lanes selected by a 4-bit mask to the front. */
+static const signed char pack_lut[16][16] = {
+    {-128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128},
+    {4, 5, 6, 7, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, 4, 5, 6, 7, -128, -128, -128, -128, -128, -128, -128, -128},
+    {8, 9, 10, 11, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, 8, 9, 10, 11, -128, -128, -128, -128, -128, -128, -128, -128},
+    {4, 5, 6, 7, 8, 9, 10, 11, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, -128, -128, -128, -128},
+    {12, 13, 14, 15, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, 12, 13, 14, 15, -128, -128, -128, -128, -128, -128, -128, -128},
+    {4, 5, 6, 7, 12, 13, 14, 15, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, 4, 5, 6, 7, 12, 13, 14, 15, -128, -128, -128, -128},
+    {8, 9, 10, 11, 12, 13, 14, 15, -128, -128, -128, -128, -128, -128, -128, -128},
+    {0, 1, 2, 3, 8, 9, 10, 11, 12, 13, 14, 15, -128, -128, -128, -128},
+    {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, -128, -128, -128, -128},
+    {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}};
+
+/* The test of compute_forces, without branches: an entry is kept when it was active or when
+ * !(r² >= (a_i + a_j)²) (an unordered compare, so a NaN is kept as the scalar test keeps it). */
+__attribute__((target("avx2"))) int vt_sim_kernel_avx2_select(vt_sim *s)
+{
+    const vt_sim_list *L = &s->nb;
+    vt_sim_touch *t = &s->touch;
+    const int ne = L->start[s->n];
+    const double *x = s->x, *y = s->y;
+    int cnt = 0;
+    for (int k = 0; k < ne; k += 4) {
+        const __m128i vk = _mm_add_epi32(_mm_set1_epi32(k), _mm_setr_epi32(0, 1, 2, 3));
+        const __m128i vi = _mm_loadu_si128((const __m128i *)(L->i + k));
+        const __m128i vj = _mm_loadu_si128((const __m128i *)(L->j + k));
+        /* Lanes from scalar loads: on the AMD cores this runs on, a 4-lane gather costs more
+         * than four loads and three shuffles. */
+        const int *ik = L->i + k, *jk = L->j + k;
+        const __m256d xi = _mm256_set_pd(x[ik[3]], x[ik[2]], x[ik[1]], x[ik[0]]);
+        const __m256d xj = _mm256_set_pd(x[jk[3]], x[jk[2]], x[jk[1]], x[jk[0]]);
+        const __m256d yi = _mm256_set_pd(y[ik[3]], y[ik[2]], y[ik[1]], y[ik[0]]);
+        const __m256d yj = _mm256_set_pd(y[jk[3]], y[jk[2]], y[jk[1]], y[jk[0]]);
+        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), _mm256_loadu_pd(L->shift + k));
+        const __m256d dy = _mm256_sub_pd(yi, yj);
+        const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+        const __m256d near = _mm256_cmp_pd(r2, _mm256_loadu_pd(L->sum2 + k), _CMP_NGE_UQ);
+        int a4;
+        memcpy(&a4, L->active + k, sizeof a4);
+        const __m128i act = _mm_cvtepu8_epi32(_mm_cvtsi32_si128(a4));
+        const int amask = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
+        int mask = _mm256_movemask_pd(near) | amask;
+        if (ne - k < 4)
+            mask &= (1 << (ne - k)) - 1;
+        const __m128i sh = _mm_loadu_si128((const __m128i *)pack_lut[mask]);
+        _mm_storeu_si128((__m128i *)(t->k + cnt), _mm_shuffle_epi8(vk, sh));
+        _mm_storeu_si128((__m128i *)(t->i + cnt), _mm_shuffle_epi8(vi, sh));
+        _mm_storeu_si128((__m128i *)(t->j + cnt), _mm_shuffle_epi8(vj, sh));
+        _mm_storeu_si128((__m128i *)(t->act + cnt), _mm_shuffle_epi8(act, sh));
+        cnt += __builtin_popcount((unsigned)mask);
+    }
+    /* Whole groups of 4 for the law: pad with entry 0 (its results are never read). */
+    for (int c = cnt; c < cnt + VT_SIM_LIST_PAD; c++)
+        t->k[c] = t->i[c] = t->j[c] = t->act[c] = 0;
+    return cnt;
+}
+
+__attribute__((target("avx2"))) static inline __m256d fabs4(__m256d v)
+{
+    return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v);
+}
+
+/* contact_ongoing for 4 touches, each line the scalar expression it mirrors. */
+__attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m)
+{
+    const vt_sim_list *L = &s->nb;
+    vt_sim_touch *t = &s->touch;
+    const __m256d kn = _mm256_set1_pd(s->kn), ks = _mm256_set1_pd(s->ks);
+    const __m256d ndamp = _mm256_set1_pd(-s->damp); /* −γ, as the unary minus of the law */
+    const __m256d h = _mm256_set1_pd(s->half_gdt), inv_1h = _mm256_set1_pd(s->inv_1h);
+    const __m256d mu = _mm256_set1_pd(s->mu), dt = _mm256_set1_pd(s->dt);
+    const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+    const __m256d sign = _mm256_set1_pd(-0.0);
+    const int truncate = s->shear_truncate;
+    const __m256d ks_pos = _mm256_cmp_pd(ks, zero, _CMP_GT_OQ);
+    for (int c = 0; c < m; c += 4) {
+        /* Lanes from scalar loads: on the AMD cores this runs on, a 4-lane gather costs more
+         * than four loads and three shuffles. */
+        const int i0 = t->i[c], i1 = t->i[c + 1], i2 = t->i[c + 2], i3 = t->i[c + 3];
+        const int j0 = t->j[c], j1 = t->j[c + 1], j2 = t->j[c + 2], j3 = t->j[c + 3];
+        const int k0 = t->k[c], k1 = t->k[c + 1], k2 = t->k[c + 2], k3 = t->k[c + 3];
+#define GI(arr) _mm256_set_pd((arr)[i3], (arr)[i2], (arr)[i1], (arr)[i0])
+#define GJ(arr) _mm256_set_pd((arr)[j3], (arr)[j2], (arr)[j1], (arr)[j0])
+#define GK(arr) _mm256_set_pd((arr)[k3], (arr)[k2], (arr)[k1], (arr)[k0])
+        const __m256d ai = GI(s->a), aj = GJ(s->a);
+        /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
+        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(GI(s->x), GJ(s->x)), GK(L->shift));
+        const __m256d dy = _mm256_sub_pd(GI(s->y), GJ(s->y));
+        /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap, v·n̂ */
+        const __m256d r =
+            _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+        const __m256d inv = _mm256_div_pd(one, r);
+        const __m256d nx = _mm256_mul_pd(dx, inv), ny = _mm256_mul_pd(dy, inv);
+        const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ai, aj), r);
+        const __m256d dvx = _mm256_sub_pd(GI(s->px), GJ(s->px));
+        const __m256d dvy = _mm256_sub_pd(GI(s->py), GJ(s->py));
+        const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
+        /* vt_half = (−hvx n_y + hvy n_x) − (a_i ω_i + a_j ω_j) */
+        const __m256d hvx = _mm256_sub_pd(GI(s->vx), GJ(s->vx));
+        const __m256d hvy = _mm256_sub_pd(GI(s->vy), GJ(s->vy));
+        const __m256d spin =
+            _mm256_add_pd(_mm256_mul_pd(ai, GI(s->w)), _mm256_mul_pd(aj, GJ(s->w)));
+        const __m256d vt_half = _mm256_sub_pd(
+            _mm256_add_pd(_mm256_mul_pd(_mm256_xor_pd(hvx, sign), ny), _mm256_mul_pd(hvy, nx)),
+            spin);
+        /* fn = (k_n δ + (−γ m_e) v_n + h fn_old) / (1 + h) */
+        const __m256d damping = _mm256_mul_pd(_mm256_mul_pd(ndamp, GK(L->me)), vn);
+        const __m256d fn = _mm256_mul_pd(
+            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(kn, ov), damping),
+                          _mm256_mul_pd(h, GK(L->fn))),
+            inv_1h);
+        /* ds = ds_old + vt_half dt; limit μ|fn| */
+        __m256d ds = _mm256_add_pd(GK(L->ds), _mm256_mul_pd(vt_half, dt));
+        const __m256d lim = _mm256_mul_pd(mu, fabs4(fn));
+        if (truncate) {
+            /* vt_sim_contact_truncate_shear: ±limit / k_s when k_s > 0 and k_s|ds| > limit */
+            const __m256d over = _mm256_and_pd(
+                ks_pos, _mm256_cmp_pd(_mm256_mul_pd(ks, fabs4(ds)), lim, _CMP_GT_OQ));
+            const __m256d q = _mm256_div_pd(lim, ks);
+            const __m256d nq = _mm256_div_pd(_mm256_xor_pd(lim, sign), ks);
+            const __m256d clip = _mm256_blendv_pd(nq, q, _mm256_cmp_pd(ds, zero, _CMP_GT_OQ));
+            ds = _mm256_blendv_pd(ds, clip, over);
+        }
+        /* vt_sim_contact_tangential: mag = min(k_s|ds|, limit) as (spring < limit ? spring :
+         * limit); F_s = ds > 0 ? −mag : (ds < 0 ? mag : 0) */
+        const __m256d spring = _mm256_mul_pd(ks, fabs4(ds));
+        const __m256d mag =
+            _mm256_blendv_pd(lim, spring, _mm256_cmp_pd(spring, lim, _CMP_LT_OQ));
+        __m256d ft = _mm256_blendv_pd(zero, mag, _mm256_cmp_pd(ds, zero, _CMP_LT_OQ));
+        ft = _mm256_blendv_pd(ft, _mm256_xor_pd(mag, sign), _mm256_cmp_pd(ds, zero, _CMP_GT_OQ));
+        /* force on i: fn n̂ + F_s t̂, t̂ = (−n_y, n_x) */
+        const __m256d fxv =
+            _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, _mm256_xor_pd(ny, sign)));
+        const __m256d fyv = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
+#undef GI
+#undef GJ
+#undef GK
+        _mm256_storeu_pd(t->ov + c, ov);
+        _mm256_storeu_pd(t->fxv + c, fxv);
+        _mm256_storeu_pd(t->fyv + c, fyv);
+        _mm256_storeu_pd(t->tai + c, _mm256_mul_pd(ai, ft));
+        _mm256_storeu_pd(t->taj + c, _mm256_mul_pd(aj, ft));
+        _mm256_storeu_pd(t->ds + c, ds);
+        _mm256_storeu_pd(t->fn + c, fn);
+        _mm256_storeu_pd(t->ft + c, ft);
+        _mm256_storeu_pd(t->vn + c, vn);
+    }
+}
+
+#else /* no x86: the scalar loop only */
+
+int vt_sim_kernel_avx2_supported(void)
+{
+    return 0;
+}
+
+int vt_sim_kernel_avx2_select(vt_sim *s)
+{
+    (void)s;
+    return 0;
+}
+
+void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m)
+{
+    (void)s;
+    (void)m;
+}
+
+#endif
