@@ -175,6 +175,15 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
         for (int cx = 0; cx < ncx; cx++) {
             int c = cy * ncx + cx;
             for (int p = head[c]; p >= 0; p = next[p]) {
+                /* Room for p against every disk, so the test below needs no branch. */
+                if (count + n > s->tmp_cap) {
+                    int cap_i = s->tmp_cap, cap_j = s->tmp_cap;
+                    if (grow_int(&s->tmp_i, count + n, &cap_i) ||
+                        grow_int(&s->tmp_j, count + n, &cap_j))
+                        goto oom;
+                    s->tmp_cap = cap_i < cap_j ? cap_i : cap_j;
+                }
+                int *restrict ti = s->tmp_i, *restrict tj = s->tmp_j;
                 const double xp = xw[p], yp = y[p], ap = a[p] + skin;
                 /* k = −1: the rest of p's own cell; then the stencil cells. */
                 for (int k = -1; k < nst; k++) {
@@ -188,23 +197,16 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
                         nx = (nx + ncx) % ncx;
                         q = head[ny * ncx + nx];
                     }
+                    /* Branch-free: every candidate is written, and kept by advancing count
+                     * (half of them are rejected, in no predictable pattern). */
                     for (; q >= 0; q = next[q]) {
                         tested++;
                         double dx = xp - xw[q], dy = yp - y[q];
-                        dx = dx > hw ? dx - w : (dx < -hw ? dx + w : dx);
+                        dx -= w * (double)((dx > hw) - (dx < -hw));
                         double reach = ap + a[q];
-                        if (dx * dx + dy * dy >= reach * reach)
-                            continue;
-                        if (count >= s->tmp_cap) {
-                            int cap_i = s->tmp_cap, cap_j = s->tmp_cap;
-                            if (grow_int(&s->tmp_i, count + 1, &cap_i) ||
-                                grow_int(&s->tmp_j, count + 1, &cap_j))
-                                goto oom;
-                            s->tmp_cap = cap_i < cap_j ? cap_i : cap_j;
-                        }
-                        s->tmp_i[count] = p < q ? p : q;
-                        s->tmp_j[count] = p < q ? q : p;
-                        count++;
+                        ti[count] = p < q ? p : q;
+                        tj[count] = p < q ? q : p;
+                        count += dx * dx + dy * dy < reach * reach;
                     }
                 }
             }
