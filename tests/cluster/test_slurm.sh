@@ -95,7 +95,7 @@ if [ "$rc" -ne 0 ] || [ -z "$kjid" ] || [ -z "$kcid" ]; then
     fail "submission of the cancel sweep"
 else
     # Task 2 (H = 60, 3000 cycles) runs for a minute or more: wait until it has started, then cancel it.
-    for _ in $(seq 200); do
+    for _ in $(seq 600); do
         grep -qs "running H60" "$kw/logs/task-${kjid}_2.out" && break
         sleep 0.1
     done
