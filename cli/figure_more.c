@@ -337,7 +337,7 @@ static int single(fig_ctx *ctx, const char *name)
                                   "gap (mm)", ctx->err);
         char lab[200];
         snprintf(lab, sizeof lab,
-                 "(%c)  <i>Γ</i> = %g\ntake-off %.1f° (%.1f°)\nflight %.1f ms (%.1f ms)",
+                 "(%c)  <i>Γ</i> = %g\ntake-off %.1f° (rigid %.1f°)\nflight %.1f ms (rigid %.1f)",
                  'a' + g, gammas[g], to_meas, to_rigid, fl_meas, fl_rigid);
         if (st == VT_OK)
             st = vt_render_plot_corner_text(pa, g == 0 ? VT_RENDER_PLOT_UPPER_LEFT

@@ -12,6 +12,9 @@ Cases:
            command), malformed summary (file:line), bad --H list (exit 2)
   bytes    figures drawn twice from a hand-made sweep are byte-identical (PDF, SVG, PNG);
            sizes (3.4 in at 300 dpi), fixed PDF date, embedded CMU Serif
+  single   the single-particle figure on a hand-made trajectory that follows the rigid
+           Mehta-Luck ball exactly: its measured take-off and flight equal the rigid ones
+           (computed here with scipy), which it also prints
   image    fig1 from a short real sweep against tests/reference/fig1_short.png (vtube imgdiff)
 """
 import json
@@ -244,6 +247,64 @@ def case_errors(tmp):
     print("errors: ok")
 
 
+def rigid(gamma):
+    """Take-off phase and flight of the completely inelastic ball (radians), by scipy."""
+    from scipy.optimize import brentq
+    p0 = math.asin(1 / gamma)
+    gap = lambda d: math.sin(p0) + math.cos(p0) * d - d * d / (2 * gamma) - math.sin(p0 + d)
+    d = 1e-3
+    while gap(d + 1e-3) > 0:
+        d += 1e-3
+    return p0, brentq(gap, d, d + 1e-3, xtol=1e-14)
+
+
+def case_single(tmp):
+    sw = os.path.join(tmp, "single")
+    f, g0, a, spc, cycles = 10.0, 981.0, 0.1, 1000, 20
+    for gamma in (2.0, 3.0):
+        A = gamma * g0 / (2 * math.pi * f) ** 2
+        p0, fl = rigid(gamma)
+        d = os.path.join(sw, "runs", "N1_G%g_f10_s1_spc1000" % gamma)
+        os.makedirs(d)
+        write(os.path.join(d, "run.json"), json.dumps({
+            "H": 1, "N": 1, "gamma": gamma, "freq": f, "seed": 1, "cycles": cycles,
+            "transient": 20, "restitution_requested": None, "e_pp": 0.08, "e_pw": 0.00245,
+            "amplitude": A, "radius_drawn": {"mean": a}}))
+        write(os.path.join(d, "analysis.json"), json.dumps({
+            "spectrum": {"peak_freq": 10, "share_f0": 0.9, "share_f0_2": 0, "share_f0_3": 0,
+                         "dominant": "1/1"},
+            "tau": {"mean": None, "mean_over_T": None, "count": 0, "Q": None, "cutoff": 0.2}}))
+        lines = ["t,plate_y,Y,R"]
+        for i in range(cycles * spc):
+            t = 2.0 + i / (f * spc)
+            phi = (2 * math.pi * f * t) % (2 * math.pi)
+            gap = 0.0
+            for w in (-1, 0):
+                dd = phi - (p0 + 2 * math.pi * w)
+                if 0 <= dd <= fl:
+                    gap = A * (math.sin(p0) + math.cos(p0) * dd - dd * dd / (2 * gamma)
+                               - math.sin(p0 + dd))
+            yp = A * math.sin(2 * math.pi * f * t)
+            # resting: a small overlap, as a soft contact has
+            lines.append("%.12g,%.12g,%.12g,0" % (t, yp, yp + a + (gap if gap > 0 else -1e-3)))
+        write(os.path.join(d, "series.csv"), "\n".join(lines) + "\n")
+    run(["sweep", "-o", sw, "--summary-only", "-q"])
+    p = run(["figure", "single", "--sweep", sw, "-o", os.path.join(tmp, "o"), "--format", "png"])
+    for gamma in (2.0, 3.0):
+        p0, fl = rigid(gamma)
+        to, fms = math.degrees(p0), 1e3 * fl / (2 * math.pi * f)
+        line = [l for l in p.stdout.split("\n") if l.startswith("single: Gamma = %g:" % gamma)]
+        check(len(line) == 1, "no single line for Gamma = %g: %s" % (gamma, p.stdout))
+        nums = [float(x) for x in __import__("re").findall(r"[-+]?\d+\.\d+", line[0])]
+        # measured take-off, rigid take-off, measured flight, rigid flight
+        check(abs(nums[1] - to) < 0.06 and abs(nums[3] - fms) < 0.06,
+              "rigid limit printed %s, scipy gives %.2f deg, %.2f ms" % (line[0], to, fms))
+        check(abs(nums[0] - to) < 0.4 and abs(nums[2] - fms) < 0.2,
+              "measured on the rigid trajectory %s, expected %.2f deg, %.2f ms" % (line[0], to,
+                                                                                   fms))
+    print("single: ok")
+
+
 def case_image(tmp, refdir, regenerate):
     sw = os.path.join(tmp, "short")
     run(["sweep", "-o", sw, "--H", "1,8,12,16,28", "--cycles", "40", "-q"])
@@ -281,6 +342,8 @@ def main():
             case_bytes(tmp)
         elif case == "errors":
             case_errors(tmp)
+        elif case == "single":
+            case_single(tmp)
         elif case == "image":
             case_image(tmp, sys.argv[3], "--regenerate" in sys.argv)
         else:
