@@ -15,6 +15,8 @@ Cases:
   single   the single-particle figure on a hand-made trajectory that follows the rigid
            Mehta-Luck ball exactly: its measured take-off and flight equal the rigid ones
            (computed here with scipy), which it also prints
+  spacetime  the space-time figure needs a run with frames (names the option when there is
+           none) and draws a two-column (7 in) figure from a short real run with frames
   image    fig1 from a short real sweep against tests/reference/fig1_short.png (vtube imgdiff)
 """
 import json
@@ -305,6 +307,18 @@ def case_single(tmp):
     print("single: ok")
 
 
+def case_spacetime(tmp):
+    sw = os.path.join(tmp, "st")
+    run(["sweep", "-o", sw, "--H", "12", "--cycles", "11", "-q"])
+    p = run(["figure", "spacetime", "--sweep", sw, "-o", os.path.join(tmp, "o")], ok=(1,))
+    check("--frames-per-cycle" in p.stderr, "missing frames not named: %s" % p.stderr)
+    run(["sweep", "-o", sw, "--H", "12", "--cycles", "11", "--frames-per-cycle", "20", "-q"])
+    run(["figure", "spacetime", "--sweep", sw, "-o", os.path.join(tmp, "o"), "--format", "png"])
+    w, h = png_size(os.path.join(tmp, "o", "spacetime.png"))
+    check(w == 7 * 300, "spacetime.png is %d px wide, expected 2100 (7 in at 300 dpi)" % w)
+    print("spacetime: ok")
+
+
 def case_image(tmp, refdir, regenerate):
     sw = os.path.join(tmp, "short")
     run(["sweep", "-o", sw, "--H", "1,8,12,16,28", "--cycles", "40", "-q"])
@@ -342,6 +356,8 @@ def main():
             case_bytes(tmp)
         elif case == "errors":
             case_errors(tmp)
+        elif case == "spacetime":
+            case_spacetime(tmp)
         elif case == "single":
             case_single(tmp)
         elif case == "image":
