@@ -311,7 +311,7 @@ static int shares(fig_ctx *ctx, const char *name)
                                  "<i>f</i><sub>0</sub>/3"};
     for (int g = 0; g < 2 && st == VT_OK; g++) {
         vt_render_plot_panel *pa = vt_render_plot_panel_at(p, g);
-        st = vt_render_plot_yaxis(pa, 0, 1.08, 0, "band share", ctx->err);
+        st = vt_render_plot_yaxis(pa, 0, 1.2, 0, "band share", ctx->err);
         for (int k = 0; k < 3 && st == VT_OK; k++) {
             double x[30], y[30], e[30];
             for (int i = 0; i < n[g]; i++) {
