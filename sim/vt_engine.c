@@ -56,9 +56,11 @@ void vt_sim_free(vt_sim *s)
         return;
     double **arrays[] = {&s->x,  &s->y,  &s->vx, &s->vy, &s->w,  &s->th,    &s->fx,
                          &s->fy, &s->tq, &s->gx, &s->gy, &s->gt, &s->px,    &s->py,
-                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb, &s->xw};
+                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb, &s->xw,
+                         &s->weight};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(*arrays[k]);
+    free(s->rec);
     free(s->wall_lo);
     free(s->wall_hi);
     vt_sim_list_free(&s->nb);
@@ -113,11 +115,13 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     size_t un = (size_t)n;
     double **arrays[] = {&s->x,  &s->y,  &s->vx, &s->vy, &s->w,  &s->th,    &s->fx,
                          &s->fy, &s->tq, &s->gx, &s->gy, &s->gt, &s->px,    &s->py,
-                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb, &s->xw};
+                         &s->pw, &s->a,  &s->m,  &s->inv_m, &s->inv_i, &s->xb, &s->yb, &s->xw,
+                         &s->weight};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         *arrays[k] = xcalloc(un, sizeof(double), &fail);
     s->wall_lo = xcalloc(un, sizeof(vt_sim_pair), &fail);
     s->wall_hi = xcalloc(un, sizeof(vt_sim_pair), &fail);
+    s->rec = xcalloc(8 * un, sizeof(double), &fail);
     /* Empty lists until the first build. */
     s->nb.start = xcalloc(un + 1, sizeof(int), &fail);
     s->nb_old.start = xcalloc(un + 1, sizeof(int), &fail);
@@ -144,6 +148,8 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
                           "--width: %g is too narrow for the largest disk (radius %g)", p->width,
                           s->a_max);
     }
+    for (int i = 0; i < n; i++)
+        s->weight[i] = -s->m[i] * p->gravity;
     s->dt = vt_sim_effective_dt(p, NULL);
     s->damp = vt_sim_damping(p);
     s->kn = p->kn;
@@ -482,6 +488,7 @@ static int pair_forces_scalar(vt_sim *s, const law_consts *L)
  * nothing (a total is never −0: it starts at +0 or −m g and only exact cancellation gives 0). */
 static int pair_forces_avx2(vt_sim *s, const law_consts *L)
 {
+    vt_sim_kernel_avx2_pack(s);
     const int m = vt_sim_kernel_avx2_select(s);
     vt_sim_kernel_avx2_ongoing(s, m);
     const vt_sim_touch *t = &s->touch;
@@ -489,10 +496,15 @@ static int pair_forces_avx2(vt_sim *s, const law_consts *L)
     double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
     const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+    double *restrict hds = nb->ds, *restrict hfn = nb->fn, *restrict hft = nb->ft,
+                     *restrict hvn = nb->vn;
+    const int *restrict ti = t->i, *restrict tj = t->j, *restrict tk = t->k, *restrict tact = t->act;
+    const double *restrict tov = t->ov, *restrict tfx = t->fxv, *restrict tfy = t->fyv;
+    const double *restrict tai_ = t->tai, *restrict taj_ = t->taj;
     int contacts = 0, cur = -1;
     double ai = 0, fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
     for (int c = 0; c < m; c++) {
-        const int i = t->i[c], j = t->j[c], k = t->k[c];
+        const int i = ti[c], j = tj[c], k = tk[c];
         if (i != cur) {
             if (cur >= 0) {
                 fx[cur] += fxi;
@@ -506,14 +518,14 @@ static int pair_forces_avx2(vt_sim *s, const law_consts *L)
             ai = a[i];
             fxi = fyi = tqi = gxi = gyi = gti = 0;
         }
-        if (t->act[c] && t->ov[c] > 0) {
+        if (tact[c] && tov[c] > 0) {
             /* Ongoing: the kernel's results are those of contact_ongoing. */
-            nb->ds[k] = t->ds[c];
-            nb->fn[k] = t->fn[c];
-            nb->ft[k] = t->ft[c];
-            nb->vn[k] = t->vn[c];
+            hds[k] = t->ds[c];
+            hfn[k] = t->fn[c];
+            hft[k] = t->ft[c];
+            hvn[k] = t->vn[c];
             contacts++;
-            const double fxv = t->fxv[c], fyv = t->fyv[c], tai = t->tai[c], taj = t->taj[c];
+            const double fxv = tfx[c], fyv = tfy[c], tai = tai_[c], taj = taj_[c];
             fxi += fxv;
             fyi += fyv;
             tqi -= tai;
@@ -570,11 +582,13 @@ static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
     int contacts = 0;
     double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
-    for (int i = 0; i < n; i++) {
-        fx[i] = gx[i] = 0;
-        fy[i] = gy[i] = -s->m[i] * s->g;
-        tq[i] = gt[i] = 0;
-    }
+    const size_t bytes = (size_t)n * sizeof *fx;
+    memset(fx, 0, bytes);
+    memset(gx, 0, bytes);
+    memset(tq, 0, bytes);
+    memset(gt, 0, bytes);
+    memcpy(fy, s->weight, bytes);
+    memcpy(gy, s->weight, bytes);
     const law_consts L = law_of(s);
     if (s->use_avx2)
         contacts = pair_forces_avx2(s, &L);

@@ -57,12 +57,15 @@ struct vt_sim {
     double *gx, *gy, *gt;  /* step-averaged force for the second half-kick (see vt_engine.c) */
     double *px, *py, *pw;  /* predicted end-of-step velocities for the dashpot */
     double *a, *m, *inv_m, *inv_i;
+    double *weight;        /* −m g, dyn: where the force sums start each step */
     double *xb, *yb;       /* positions at the last neighbour-list build */
     vt_sim_pair *wall_lo;  /* [n] contact with the bottom plate */
     vt_sim_pair *wall_hi;  /* [n] contact with the top plate */
     /* neighbour list and the previous one, whose histories a rebuild carries over */
     vt_sim_list nb, nb_old;
     vt_sim_touch touch;    /* scratch of the AVX2 force kernel */
+    double *rec;           /* [8 n] per disk x, y, px, py, vx, vy, w, a: what the AVX2 kernel
+                              reads of a disk, in one cache line (packed each step) */
     int use_avx2;          /* 1: forces through the AVX2 kernel (CPU checked at creation); the
                               scalar loop gives the same bits */
     int *tmp_i, *tmp_j;    /* candidate pairs while building */
@@ -102,6 +105,8 @@ int vt_sim_kernel_avx2_supported(void);
 /* Room in s->touch for every entry of the list. */
 int vt_sim_kernel_touch_reserve(vt_sim_touch *t, int entries);
 void vt_sim_kernel_touch_free(vt_sim_touch *t);
+/* Copy the per-disk arrays the kernel reads into s->rec. */
+void vt_sim_kernel_avx2_pack(vt_sim *s);
 /* The entries that overlap or were active into s->touch; returns their number. */
 int vt_sim_kernel_avx2_select(vt_sim *s);
 /* The ongoing-contact law (contact_ongoing in vt_engine.c, operation for operation) for the

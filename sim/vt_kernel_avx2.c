@@ -86,6 +86,51 @@ static const signed char pack_lut[16][16] = {
     {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, -128, -128, -128, -128},
     {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}};
 
+/* 4×4 transpose: rows r0..r3 in, columns out (in place). */
+__attribute__((target("avx2"))) static inline void transpose4(__m256d *r0, __m256d *r1,
+                                                             __m256d *r2, __m256d *r3)
+{
+    const __m256d t0 = _mm256_unpacklo_pd(*r0, *r1), t1 = _mm256_unpackhi_pd(*r0, *r1);
+    const __m256d t2 = _mm256_unpacklo_pd(*r2, *r3), t3 = _mm256_unpackhi_pd(*r2, *r3);
+    *r0 = _mm256_permute2f128_pd(t0, t2, 0x20);
+    *r1 = _mm256_permute2f128_pd(t1, t3, 0x20);
+    *r2 = _mm256_permute2f128_pd(t0, t2, 0x31);
+    *r3 = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+__attribute__((target("avx2"))) void vt_sim_kernel_avx2_pack(vt_sim *s)
+{
+    const int n = s->n;
+    double *rec = s->rec;
+    const double *cols[8] = {s->x, s->y, s->px, s->py, s->vx, s->vy, s->w, s->a};
+    int i = 0;
+    for (; i + 4 <= n; i += 4)
+        for (int h = 0; h < 8; h += 4) {
+            __m256d r0 = _mm256_loadu_pd(cols[h] + i), r1 = _mm256_loadu_pd(cols[h + 1] + i);
+            __m256d r2 = _mm256_loadu_pd(cols[h + 2] + i), r3 = _mm256_loadu_pd(cols[h + 3] + i);
+            transpose4(&r0, &r1, &r2, &r3);
+            _mm256_storeu_pd(rec + 8 * i + h, r0);
+            _mm256_storeu_pd(rec + 8 * (i + 1) + h, r1);
+            _mm256_storeu_pd(rec + 8 * (i + 2) + h, r2);
+            _mm256_storeu_pd(rec + 8 * (i + 3) + h, r3);
+        }
+    for (; i < n; i++)
+        for (int h = 0; h < 8; h++)
+            rec[8 * i + h] = cols[h][i];
+}
+
+/* (x, y) of the disks idx[0..3] as two vectors of x and y. */
+__attribute__((target("avx2"))) static inline void load_xy(const double *rec, const int *idx,
+                                                          __m256d *xv, __m256d *yv)
+{
+    const __m256d a = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_loadu_pd(rec + 8 * idx[0])), _mm_loadu_pd(rec + 8 * idx[2]), 1);
+    const __m256d b = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_loadu_pd(rec + 8 * idx[1])), _mm_loadu_pd(rec + 8 * idx[3]), 1);
+    *xv = _mm256_unpacklo_pd(a, b);
+    *yv = _mm256_unpackhi_pd(a, b);
+}
+
 /* The test of compute_forces, without branches: an entry is kept when it was active or when
  * !(r² >= (a_i + a_j)²) (an unordered compare, so a NaN is kept as the scalar test keeps it). */
 __attribute__((target("avx2"))) int vt_sim_kernel_avx2_select(vt_sim *s)
@@ -93,19 +138,16 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_select(vt_sim *s)
     const vt_sim_list *L = &s->nb;
     vt_sim_touch *t = &s->touch;
     const int ne = L->start[s->n];
-    const double *x = s->x, *y = s->y;
     int cnt = 0;
     for (int k = 0; k < ne; k += 4) {
         const __m128i vk = _mm_add_epi32(_mm_set1_epi32(k), _mm_setr_epi32(0, 1, 2, 3));
         const __m128i vi = _mm_loadu_si128((const __m128i *)(L->i + k));
         const __m128i vj = _mm_loadu_si128((const __m128i *)(L->j + k));
-        /* Lanes from scalar loads: on the AMD cores this runs on, a 4-lane gather costs more
-         * than four loads and three shuffles. */
-        const int *ik = L->i + k, *jk = L->j + k;
-        const __m256d xi = _mm256_set_pd(x[ik[3]], x[ik[2]], x[ik[1]], x[ik[0]]);
-        const __m256d xj = _mm256_set_pd(x[jk[3]], x[jk[2]], x[jk[1]], x[jk[0]]);
-        const __m256d yi = _mm256_set_pd(y[ik[3]], y[ik[2]], y[ik[1]], y[ik[0]]);
-        const __m256d yj = _mm256_set_pd(y[jk[3]], y[jk[2]], y[jk[1]], y[jk[0]]);
+        /* Lanes from the packed records: on the AMD cores this runs on, a 4-lane gather costs
+         * more than four loads and a few shuffles. */
+        __m256d xi, yi, xj, yj;
+        load_xy(s->rec, L->i + k, &xi, &yi);
+        load_xy(s->rec, L->j + k, &xj, &yj);
         const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), _mm256_loadu_pd(L->shift + k));
         const __m256d dy = _mm256_sub_pd(yi, yj);
         const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
@@ -149,32 +191,38 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
     const int truncate = s->shear_truncate;
     const __m256d ks_pos = _mm256_cmp_pd(ks, zero, _CMP_GT_OQ);
     for (int c = 0; c < m; c += 4) {
-        /* Lanes from scalar loads: on the AMD cores this runs on, a 4-lane gather costs more
-         * than four loads and three shuffles. */
-        const int i0 = t->i[c], i1 = t->i[c + 1], i2 = t->i[c + 2], i3 = t->i[c + 3];
-        const int j0 = t->j[c], j1 = t->j[c + 1], j2 = t->j[c + 2], j3 = t->j[c + 3];
+        /* Disk values from the packed records (4×4 transposes); entry values from scalar
+         * loads: on the AMD cores this runs on, a 4-lane gather costs more. */
+        const int *ic = t->i + c, *jc = t->j + c;
         const int k0 = t->k[c], k1 = t->k[c + 1], k2 = t->k[c + 2], k3 = t->k[c + 3];
-#define GI(arr) _mm256_set_pd((arr)[i3], (arr)[i2], (arr)[i1], (arr)[i0])
-#define GJ(arr) _mm256_set_pd((arr)[j3], (arr)[j2], (arr)[j1], (arr)[j0])
 #define GK(arr) _mm256_set_pd((arr)[k3], (arr)[k2], (arr)[k1], (arr)[k0])
-        const __m256d ai = GI(s->a), aj = GJ(s->a);
+        const double *rec = s->rec;
+        __m256d xi = _mm256_loadu_pd(rec + 8 * ic[0]), yi = _mm256_loadu_pd(rec + 8 * ic[1]);
+        __m256d pxi = _mm256_loadu_pd(rec + 8 * ic[2]), pyi = _mm256_loadu_pd(rec + 8 * ic[3]);
+        transpose4(&xi, &yi, &pxi, &pyi);
+        __m256d vxi = _mm256_loadu_pd(rec + 8 * ic[0] + 4), vyi = _mm256_loadu_pd(rec + 8 * ic[1] + 4);
+        __m256d wi = _mm256_loadu_pd(rec + 8 * ic[2] + 4), ai = _mm256_loadu_pd(rec + 8 * ic[3] + 4);
+        transpose4(&vxi, &vyi, &wi, &ai);
+        __m256d xj = _mm256_loadu_pd(rec + 8 * jc[0]), yj = _mm256_loadu_pd(rec + 8 * jc[1]);
+        __m256d pxj = _mm256_loadu_pd(rec + 8 * jc[2]), pyj = _mm256_loadu_pd(rec + 8 * jc[3]);
+        transpose4(&xj, &yj, &pxj, &pyj);
+        __m256d vxj = _mm256_loadu_pd(rec + 8 * jc[0] + 4), vyj = _mm256_loadu_pd(rec + 8 * jc[1] + 4);
+        __m256d wj = _mm256_loadu_pd(rec + 8 * jc[2] + 4), aj = _mm256_loadu_pd(rec + 8 * jc[3] + 4);
+        transpose4(&vxj, &vyj, &wj, &aj);
         /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
-        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(GI(s->x), GJ(s->x)), GK(L->shift));
-        const __m256d dy = _mm256_sub_pd(GI(s->y), GJ(s->y));
+        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), GK(L->shift));
+        const __m256d dy = _mm256_sub_pd(yi, yj);
         /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap, v·n̂ */
         const __m256d r =
             _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
         const __m256d inv = _mm256_div_pd(one, r);
         const __m256d nx = _mm256_mul_pd(dx, inv), ny = _mm256_mul_pd(dy, inv);
         const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ai, aj), r);
-        const __m256d dvx = _mm256_sub_pd(GI(s->px), GJ(s->px));
-        const __m256d dvy = _mm256_sub_pd(GI(s->py), GJ(s->py));
+        const __m256d dvx = _mm256_sub_pd(pxi, pxj), dvy = _mm256_sub_pd(pyi, pyj);
         const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
         /* vt_half = (−hvx n_y + hvy n_x) − (a_i ω_i + a_j ω_j) */
-        const __m256d hvx = _mm256_sub_pd(GI(s->vx), GJ(s->vx));
-        const __m256d hvy = _mm256_sub_pd(GI(s->vy), GJ(s->vy));
-        const __m256d spin =
-            _mm256_add_pd(_mm256_mul_pd(ai, GI(s->w)), _mm256_mul_pd(aj, GJ(s->w)));
+        const __m256d hvx = _mm256_sub_pd(vxi, vxj), hvy = _mm256_sub_pd(vyi, vyj);
+        const __m256d spin = _mm256_add_pd(_mm256_mul_pd(ai, wi), _mm256_mul_pd(aj, wj));
         const __m256d vt_half = _mm256_sub_pd(
             _mm256_add_pd(_mm256_mul_pd(_mm256_xor_pd(hvx, sign), ny), _mm256_mul_pd(hvy, nx)),
             spin);
@@ -207,8 +255,6 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         const __m256d fxv =
             _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, _mm256_xor_pd(ny, sign)));
         const __m256d fyv = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
-#undef GI
-#undef GJ
 #undef GK
         _mm256_storeu_pd(t->ov + c, ov);
         _mm256_storeu_pd(t->fxv + c, fxv);
