@@ -37,15 +37,35 @@ grid=(--H 1:4 --gamma 2,3 --cycles 20 --transient 5)
 "$vtube" sweep -q -j 2 -o "$T/local" "${grid[@]}" 2>/dev/null || fail "local sweep"
 [ "$(wc -l <"$T/local/summary.csv")" -eq 9 ] || fail "local summary.csv has not 8 rows"
 
-# 1. The array, throttled, then the collect job; --wait returns the collect job's exit code.
+# The state of job $1 once it has ended (waits up to 120 s).
+job_end_state() {
+    local st
+    for _ in $(seq 600); do
+        st=$(scontrol show job -o "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+        case $st in PENDING | RUNNING | COMPLETING | CONFIGURING | "") sleep 0.2 ;; *) break ;; esac
+    done
+    echo "$st"
+}
+
+# 1. The array, throttled, then the collect job.
 sw=$T/shared/sweep
 out=$("$src/scripts/slurm-sweep.sh" --vtube "$vtube" -o "$sw" --throttle 2 -t 0:05:00 \
-    --sbatch-arg=--job-name=vt-test --wait -- "${grid[@]}" 2>&1)
+    --sbatch-arg=--job-name=vt-test -- "${grid[@]}" 2>&1)
 rc=$?
-echo "$out"
-[ "$rc" -eq 0 ] || fail "slurm-sweep.sh --wait exited $rc"
+# While elements are pending, the array's record shows the throttle and the extra argument.
 jid=$(sed -n 's/.* as job array \([0-9]*\) .*/\1/p' <<<"$out")
-[ -n "$jid" ] || fail "no job array id in the output"
+cid=$(sed -n 's/^collect job \([0-9]*\) runs.*/\1/p' <<<"$out")
+info=$(scontrol show job "$jid" 2>&1)
+cinfo=$(scontrol show job "$cid" 2>&1)
+echo "$out"
+[ "$rc" -eq 0 ] || fail "slurm-sweep.sh exited $rc"
+[ -n "$jid" ] && [ -n "$cid" ] || fail "no job ids in the output"
+grep -q "ArrayTaskThrottle=2" <<<"$info" || fail "ArrayTaskThrottle=2 not set on $jid: $info"
+grep -q "JobName=vt-test" <<<"$info" || fail "--sbatch-arg did not reach sbatch: $info"
+grep -q "Dependency=afterany:${jid}_\*(unfulfilled)" <<<"$cinfo" ||
+    fail "the collect job does not wait for the array $jid: $cinfo"
+st=$(job_end_state "$cid")
+[ "$st" = COMPLETED ] || fail "the collect job ended $st"
 [ "$(wc -l <"$sw/tasks.txt")" -eq 8 ] || fail "tasks.txt has not 8 lines"
 if cmp "$sw/summary.csv" "$T/local/summary.csv" && cmp "$sw/summary_points.csv" "$T/local/summary_points.csv"; then
     ok "summary.csv and summary_points.csv of the Slurm array equal the local sweep's"
@@ -57,12 +77,10 @@ n_logs=$(ls "$sw/logs/" | grep -c "^task-${jid}_[0-9]*\.out$")
 [ "$n_logs" -eq 8 ] || fail "$n_logs task logs for array $jid, not 8"
 grep -q "8 of 8 tasks complete, 0 failed, 0 missing" "$sw"/logs/collect-*.out ||
     fail "the collect log does not report 8 of 8 tasks"
-# The throttle reached Slurm (the job record stays MinJobAge = 300 s).
-scontrol show job "$jid" | grep -q "ArrayTaskThrottle=2" || fail "ArrayTaskThrottle=2 not set on $jid"
-scontrol show job "$jid" | grep -q "JobName=vt-test" || fail "--sbatch-arg did not reach sbatch"
 ls -a "$sw/runs" | grep -q '^\.task-' && fail "temporary task directories left"
 
-# 2. Re-submission: only the task whose run was removed runs again.
+# 2. Re-submission (with --wait, which returns the collect job's exit code): only the task
+#    whose run was removed runs again.
 gone=H3_G3_f10_s1_c20_tr5
 rm -rf "${sw:?}/runs/$gone"
 before=$(stat -c %Y "$sw/runs/H1_G2_f10_s1_c20_tr5/analysis.json")
@@ -101,10 +119,7 @@ else
     done
     sleep 0.5
     scancel "${kjid}_2"
-    for _ in $(seq 300); do
-        state=$(scontrol show job -o "$kcid" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
-        case $state in PENDING | RUNNING | COMPLETING | CONFIGURING) sleep 0.2 ;; *) break ;; esac
-    done
+    state=$(job_end_state "$kcid")
     clog=$kw/logs/collect-$kcid.out
     cat "$clog"
     [ "$state" = FAILED ] || fail "the collect job ended $state, not FAILED (exit 1)"
