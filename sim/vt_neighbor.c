@@ -111,7 +111,7 @@ static int list_reserve(vt_sim_list *l, int need)
 vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
 {
     const int n = s->n;
-    const double w = s->width, hw = 0.5 * s->width;
+    const double w = s->width;
     const double rc = 2.0 * s->a_max + s->skin;
     const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a, *restrict m = s->m;
     /* Fewer than three cells across would make the ±1 stencil visit a cell twice. */
@@ -201,11 +201,12 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
                      * (half of them are rejected, in no predictable pattern). */
                     for (; q >= 0; q = next[q]) {
                         tested++;
-                        double dx = xp - xw[q], dy = yp - y[q];
-                        dx -= w * (double)((dx > hw) - (dx < -hw));
+                        /* Both x in [0, w): the nearest image is |dx| or w − |dx|. */
+                        double dx = fabs(xp - xw[q]), dy = yp - y[q];
+                        dx = dx < w - dx ? dx : w - dx;
                         double reach = ap + a[q];
-                        ti[count] = p < q ? p : q;
-                        tj[count] = p < q ? q : p;
+                        ti[count] = p;
+                        tj[count] = q;
                         count += dx * dx + dy * dy < reach * reach;
                     }
                 }
@@ -226,8 +227,12 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
             goto oom;
         int *restrict start = L->start, *restrict lj = L->j;
         memset(start, 0, (size_t)(n + 1) * sizeof *start);
-        for (int k = 0; k < count; k++)
+        for (int k = 0; k < count; k++) { /* order each pair as i < j */
+            int p = s->tmp_i[k], q = s->tmp_j[k];
+            s->tmp_i[k] = p < q ? p : q;
+            s->tmp_j[k] = p < q ? q : p;
             start[s->tmp_i[k] + 1]++;
+        }
         for (int i = 0; i < n; i++)
             start[i + 1] += start[i];
         /* Scatter with the row starts as fill cursors, then shift them back. */
