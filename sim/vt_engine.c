@@ -393,13 +393,11 @@ static inline int pair_force(vt_sim *s, const law_consts *L, int i, int k, doubl
     const double tx = -g.ny, ty = g.nx;
     if (g.overlap > 0 && was_active) {
         /* Ongoing: the step average is the end-of-step force (gn = fn, gt = ft). */
-        vt_sim_pair c = {.ds = nb->ds[k], .fn = nb->fn[k]};
+        vt_sim_hist *hk = &nb->hist[k];
+        vt_sim_pair c = {.ds = hk->ds, .fn = hk->fn};
         contact_force cf;
         contact_ongoing(L, &c, &g, vt_half, &cf);
-        nb->ds[k] = c.ds;
-        nb->fn[k] = c.fn;
-        nb->ft[k] = c.ft;
-        nb->vn[k] = c.vn;
+        *hk = (vt_sim_hist){.ds = c.ds, .fn = c.fn, .ft = c.ft, .vn = c.vn};
         (*contacts)++;
         o->fxv = o->gxv = cf.fn * g.nx + cf.ft * tx;
         o->fyv = o->gyv = cf.fn * g.ny + cf.ft * ty;
@@ -410,15 +408,12 @@ static inline int pair_force(vt_sim *s, const law_consts *L, int i, int k, doubl
     double ov_prev = nb->sum[k] - sqrt(ox * ox + oy * oy);
     /* Copies, so that g and the history stay in registers on the common path. */
     const vt_sim_contact_geom ge = {.overlap = g.overlap, .vn = g.vn, .me = g.me};
-    vt_sim_pair c = {.active = was_active, .ds = nb->ds[k], .fn = nb->fn[k], .ft = nb->ft[k],
-                     .vn = nb->vn[k]};
+    vt_sim_hist *hk = &nb->hist[k];
+    vt_sim_pair c = {.active = was_active, .ds = hk->ds, .fn = hk->fn, .ft = hk->ft, .vn = hk->vn};
     contact_force cf;
     int touched = contact_edge(L, &c, &ge, vt_half, ov_prev, &cf);
     nb->active[k] = (unsigned char)c.active;
-    nb->ds[k] = c.ds;
-    nb->fn[k] = c.fn;
-    nb->ft[k] = c.ft;
-    nb->vn[k] = c.vn;
+    *hk = (vt_sim_hist){.ds = c.ds, .fn = c.fn, .ft = c.ft, .vn = c.vn};
     if (!touched)
         return 0;
     *contacts += g.overlap > 0;
@@ -496,11 +491,9 @@ static int pair_forces_avx2(vt_sim *s, const law_consts *L)
     double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
     const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
-    double *restrict hds = nb->ds, *restrict hfn = nb->fn, *restrict hft = nb->ft,
-                     *restrict hvn = nb->vn;
-    const int *restrict ti = t->i, *restrict tj = t->j, *restrict tk = t->k, *restrict tact = t->act;
-    const double *restrict tov = t->ov, *restrict tfx = t->fxv, *restrict tfy = t->fyv;
-    const double *restrict tai_ = t->tai, *restrict taj_ = t->taj;
+    const int *restrict ti = t->i, *restrict tj = t->j, *restrict tk = t->k;
+    const unsigned char *restrict ongoing = t->ongoing;
+    const double *restrict out = t->out;
     int contacts = 0, cur = -1;
     double ai = 0, fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
     for (int c = 0; c < m; c++) {
@@ -518,14 +511,11 @@ static int pair_forces_avx2(vt_sim *s, const law_consts *L)
             ai = a[i];
             fxi = fyi = tqi = gxi = gyi = gti = 0;
         }
-        if (tact[c] && tov[c] > 0) {
-            /* Ongoing: the kernel's results are those of contact_ongoing. */
-            hds[k] = t->ds[c];
-            hfn[k] = t->fn[c];
-            hft[k] = t->ft[c];
-            hvn[k] = t->vn[c];
+        if (ongoing[c >> 2] >> (c & 3) & 1) {
+            /* Ongoing: the kernel's results are those of contact_ongoing (history written). */
             contacts++;
-            const double fxv = tfx[c], fyv = tfy[c], tai = tai_[c], taj = taj_[c];
+            const double *o = out + 4 * c;
+            const double fxv = o[0], fyv = o[1], tai = o[2], taj = o[3];
             fxi += fxv;
             fyi += fyv;
             tqi -= tai;

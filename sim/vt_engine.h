@@ -13,6 +13,11 @@ typedef struct vt_sim_pair {
     double vn;    /* normal relative velocity at the last step, cm/s */
 } vt_sim_pair;
 
+/* The history of one listed pair, in one 32-byte block (the AVX2 kernel writes it whole). */
+typedef struct vt_sim_hist {
+    double ds, fn, ft, vn; /* as in vt_sim_pair */
+} vt_sim_hist;
+
 /* The disk–disk neighbour list in compressed rows: the pairs of disk i are entries
  * start[i] .. start[i+1]−1, partners j > i in increasing order. Structure of arrays: the loop
  * over all entries each step reads only j, shift, sum2 and active (21 bytes an entry, in L1);
@@ -26,7 +31,7 @@ typedef struct vt_sim_list {
     double *sum2;          /* (a_i + a_j)², cm² */
     double *sum;           /* a_i + a_j, cm */
     double *me;            /* effective mass m_i m_j / (m_i + m_j), g */
-    double *ds, *fn, *ft, *vn; /* contact history, as in vt_sim_pair */
+    vt_sim_hist *hist;     /* contact history */
     int cap;               /* entries allocated (the arrays hold 4 more, see VT_SIM_LIST_PAD) */
 } vt_sim_list;
 
@@ -38,10 +43,10 @@ typedef struct vt_sim_list {
  * contact law evaluated for each of them 4 at a time (vt_kernel_avx2.c). Sized with the list. */
 typedef struct vt_sim_touch {
     int *k, *i, *j, *act;  /* entry, its two disks, and whether it was active */
-    double *ov;            /* overlap at the end of the step, cm */
-    double *fxv, *fyv;     /* force on i of an ongoing contact, dyn */
-    double *tai, *taj;     /* a_i F_s and a_j F_s, dyn cm */
-    double *ds, *fn, *ft, *vn; /* the contact's new history, as in vt_sim_list */
+    unsigned char *ongoing; /* [groups of 4] bit l: touch 4 g + l is an ongoing contact, whose
+                               new history the kernel has written to the list */
+    double *out;           /* [4 per touch] fxv, fyv (force on i, dyn), a_i F_s, a_j F_s (dyn cm)
+                              of an ongoing contact */
     int cap;
 } vt_sim_touch;
 
@@ -110,9 +115,9 @@ void vt_sim_kernel_avx2_pack(vt_sim *s);
 /* The entries that overlap or were active into s->touch; returns their number. */
 int vt_sim_kernel_avx2_select(vt_sim *s);
 /* The ongoing-contact law (contact_ongoing in vt_engine.c, operation for operation) for the
- * first m touches: ov, fxv, fyv, tai, taj and the new history. Touches that are not ongoing
- * (not active, or no longer overlapping) get meaningless values and go through the scalar
- * edge code. */
+ * first m touches: for those that are ongoing (active and still overlapping) the ongoing bits,
+ * out, and the new history in the list. The others (contacts that begin or end) are left to the
+ * scalar edge code, their history untouched. */
 void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m);
 
 #endif

@@ -24,11 +24,10 @@ static void touch_clear(vt_sim_touch *t)
         free(*ip[q]);
         *ip[q] = NULL;
     }
-    double **dp[] = {&t->ov, &t->fxv, &t->fyv, &t->tai, &t->taj, &t->ds, &t->fn, &t->ft, &t->vn};
-    for (size_t q = 0; q < sizeof dp / sizeof dp[0]; q++) {
-        free(*dp[q]);
-        *dp[q] = NULL;
-    }
+    free(t->ongoing);
+    free(t->out);
+    t->ongoing = NULL;
+    t->out = NULL;
     t->cap = 0;
 }
 
@@ -51,10 +50,8 @@ int vt_sim_kernel_touch_reserve(vt_sim_touch *t, int entries)
     for (size_t q = 0; q < sizeof ip / sizeof ip[0]; q++)
         if (!(*ip[q] = malloc(un * sizeof(int))))
             return -1;
-    double **dp[] = {&t->ov, &t->fxv, &t->fyv, &t->tai, &t->taj, &t->ds, &t->fn, &t->ft, &t->vn};
-    for (size_t q = 0; q < sizeof dp / sizeof dp[0]; q++)
-        if (!(*dp[q] = malloc(un * sizeof(double))))
-            return -1;
+    if (!(t->ongoing = malloc(un / 4 + 1)) || !(t->out = malloc(4 * un * sizeof(double))))
+        return -1;
     t->cap = nc;
     return 0;
 }
@@ -180,7 +177,7 @@ __attribute__((target("avx2"))) static inline __m256d fabs4(__m256d v)
 /* contact_ongoing for 4 touches, each line the scalar expression it mirrors. */
 __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m)
 {
-    const vt_sim_list *L = &s->nb;
+    vt_sim_list *L = &s->nb;
     vt_sim_touch *t = &s->touch;
     const __m256d kn = _mm256_set1_pd(s->kn), ks = _mm256_set1_pd(s->ks);
     const __m256d ndamp = _mm256_set1_pd(-s->damp); /* −γ, as the unary minus of the law */
@@ -209,6 +206,13 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         __m256d vxj = _mm256_loadu_pd(rec + 8 * jc[0] + 4), vyj = _mm256_loadu_pd(rec + 8 * jc[1] + 4);
         __m256d wj = _mm256_loadu_pd(rec + 8 * jc[2] + 4), aj = _mm256_loadu_pd(rec + 8 * jc[3] + 4);
         transpose4(&vxj, &vyj, &wj, &aj);
+        /* (ds, fn) of each entry's history, as two vectors */
+        const vt_sim_hist *hist = L->hist;
+        const __m256d h02 = _mm256_insertf128_pd(
+            _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k0].ds)), _mm_loadu_pd(&hist[k2].ds), 1);
+        const __m256d h13 = _mm256_insertf128_pd(
+            _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k1].ds)), _mm_loadu_pd(&hist[k3].ds), 1);
+        const __m256d ds_old = _mm256_unpacklo_pd(h02, h13), fn_old = _mm256_unpackhi_pd(h02, h13);
         /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
         const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), GK(L->shift));
         const __m256d dy = _mm256_sub_pd(yi, yj);
@@ -230,10 +234,10 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         const __m256d damping = _mm256_mul_pd(_mm256_mul_pd(ndamp, GK(L->me)), vn);
         const __m256d fn = _mm256_mul_pd(
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(kn, ov), damping),
-                          _mm256_mul_pd(h, GK(L->fn))),
+                          _mm256_mul_pd(h, fn_old)),
             inv_1h);
         /* ds = ds_old + vt_half dt; limit μ|fn| */
-        __m256d ds = _mm256_add_pd(GK(L->ds), _mm256_mul_pd(vt_half, dt));
+        __m256d ds = _mm256_add_pd(ds_old, _mm256_mul_pd(vt_half, dt));
         const __m256d lim = _mm256_mul_pd(mu, fabs4(fn));
         if (truncate) {
             /* vt_sim_contact_truncate_shear: ±limit / k_s when k_s > 0 and k_s|ds| > limit */
@@ -256,15 +260,30 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
             _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, _mm256_xor_pd(ny, sign)));
         const __m256d fyv = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
 #undef GK
-        _mm256_storeu_pd(t->ov + c, ov);
-        _mm256_storeu_pd(t->fxv + c, fxv);
-        _mm256_storeu_pd(t->fyv + c, fyv);
-        _mm256_storeu_pd(t->tai + c, _mm256_mul_pd(ai, ft));
-        _mm256_storeu_pd(t->taj + c, _mm256_mul_pd(aj, ft));
-        _mm256_storeu_pd(t->ds + c, ds);
-        _mm256_storeu_pd(t->fn + c, fn);
-        _mm256_storeu_pd(t->ft + c, ft);
-        _mm256_storeu_pd(t->vn + c, vn);
+        /* Ongoing lanes: active and still overlapping (the test of pair_force). */
+        const __m128i act = _mm_loadu_si128((const __m128i *)(t->act + c));
+        const int on = _mm256_movemask_pd(_mm256_cmp_pd(ov, zero, _CMP_GT_OQ)) &
+                       _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
+        t->ongoing[c >> 2] = (unsigned char)on;
+        /* Per touch: fxv, fyv, a_i F_s, a_j F_s; per ongoing entry: its new history. */
+        __m256d o0 = fxv, o1 = fyv, o2 = _mm256_mul_pd(ai, ft), o3 = _mm256_mul_pd(aj, ft);
+        transpose4(&o0, &o1, &o2, &o3);
+        double *out = t->out + 4 * c;
+        _mm256_storeu_pd(out, o0);
+        _mm256_storeu_pd(out + 4, o1);
+        _mm256_storeu_pd(out + 8, o2);
+        _mm256_storeu_pd(out + 12, o3);
+        __m256d n0 = ds, n1 = fn, n2 = ft, n3 = vn;
+        transpose4(&n0, &n1, &n2, &n3);
+        vt_sim_hist *wh = L->hist;
+        if (on & 1)
+            _mm256_storeu_pd(&wh[k0].ds, n0);
+        if (on & 2)
+            _mm256_storeu_pd(&wh[k1].ds, n1);
+        if (on & 4)
+            _mm256_storeu_pd(&wh[k2].ds, n2);
+        if (on & 8)
+            _mm256_storeu_pd(&wh[k3].ds, n3);
     }
 }
 

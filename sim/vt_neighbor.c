@@ -70,9 +70,10 @@ void vt_sim_list_free(vt_sim_list *l)
     free(l->i);
     free(l->j);
     free(l->active);
-    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me, &l->ds, &l->fn, &l->ft, &l->vn};
+    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me};
     for (size_t k = 0; k < sizeof d / sizeof d[0]; k++)
         free(*d[k]);
+    free(l->hist);
     memset(l, 0, sizeof *l);
 }
 
@@ -97,13 +98,17 @@ static int list_reserve(vt_sim_list *l, int need)
     if (!act)
         return -1;
     l->active = act;
-    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me, &l->ds, &l->fn, &l->ft, &l->vn};
+    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me};
     for (size_t k = 0; k < sizeof d / sizeof d[0]; k++) {
         double *q = realloc(*d[k], un * sizeof *q);
         if (!q)
             return -1;
         *d[k] = q;
     }
+    vt_sim_hist *h = realloc(l->hist, un * sizeof *h);
+    if (!h)
+        return -1;
+    l->hist = h;
     l->cap = nc;
     return 0;
 }
@@ -264,13 +269,10 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
                     b++;
                 if (b < b1 && O->j[b] == j) {
                     L->active[e] = O->active[b];
-                    L->ds[e] = O->ds[b];
-                    L->fn[e] = O->fn[b];
-                    L->ft[e] = O->ft[b];
-                    L->vn[e] = O->vn[b];
+                    L->hist[e] = O->hist[b];
                 } else {
                     L->active[e] = 0;
-                    L->ds[e] = L->fn[e] = L->ft[e] = L->vn[e] = 0;
+                    L->hist[e] = (vt_sim_hist){0};
                 }
             }
         }
@@ -282,7 +284,7 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
             L->i[e] = L->j[e] = 0;
             L->active[e] = 0;
             L->shift[e] = L->sum2[e] = L->sum[e] = L->me[e] = 0;
-            L->ds[e] = L->fn[e] = L->ft[e] = L->vn[e] = 0;
+            L->hist[e] = (vt_sim_hist){0};
         }
     }
     memcpy(s->xb, s->x, (size_t)n * sizeof *s->x);

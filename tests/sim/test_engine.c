@@ -28,7 +28,7 @@ static double energy(const vt_sim *s)
     }
     for (int i = 0; i < s->n; i++)
         for (int k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
-            const vt_sim_pair c = {.ds = s->nb.ds[k], .fn = s->nb.fn[k]};
+            const vt_sim_pair c = {.ds = s->nb.hist[k].ds, .fn = s->nb.hist[k].fn};
             int j = s->nb.j[k];
             double dx = s->x[i] - s->x[j] - s->nb.shift[k], dy = s->y[i] - s->y[j];
             double ov = s->nb.sum[k] - sqrt(dx * dx + dy * dy);
