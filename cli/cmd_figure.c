@@ -10,9 +10,10 @@
 #include "sweep_files.h"
 
 static const char usage[] =
-    "usage: vtube figure NAME|all --sweep SWEEP -o DIR [--format pdf,svg,png] [--partial]\n"
+    "usage: vtube figure NAME[,NAME...]|all --sweep SWEEP -o DIR [--format pdf,svg,png]\n"
+    "                    [--partial]\n"
     "\n"
-    "Draw figure NAME (or every figure) from the complete runs of a sweep directory made by\n"
+    "Draw figure NAME (several, or every figure) from the complete runs of a sweep directory made by\n"
     "'vtube sweep' into DIR/NAME.pdf, DIR/NAME.svg and DIR/NAME.png (300 dpi). A figure whose\n"
     "runs are missing names them and the 'vtube sweep' command that makes them.\n"
     "\n"
@@ -104,12 +105,25 @@ int vt_cmd_figure(int argc, char **argv)
         return vt_cli_usage_error("figure", usage, "which figure? NAME or all");
     if (optind + 1 < argc)
         return vt_cli_usage_error("figure", usage, "unexpected argument '%s'", argv[optind + 1]);
+    /* NAME, a comma-separated list of names, or all. */
     const char *name = argv[optind];
-    const fig_entry *one = NULL;
-    if (strcmp(name, "all") && !(one = find(name))) {
-        fprintf(stderr, "vtube figure: unknown figure '%s'; the figures are:\n", name);
-        print_list(stderr);
-        return VT_EXIT_USAGE;
+    const fig_entry *chosen[64];
+    int n_chosen = 0, all = !strcmp(name, "all");
+    if (!all) {
+        char buf[1024];
+        snprintf(buf, sizeof buf, "%s", name);
+        for (char *save = NULL, *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+            const fig_entry *e = find(t);
+            if (!e) {
+                fprintf(stderr, "vtube figure: unknown figure '%s'; the figures are:\n", t);
+                print_list(stderr);
+                return VT_EXIT_USAGE;
+            }
+            if (n_chosen < 64)
+                chosen[n_chosen++] = e;
+        }
+        if (n_chosen == 0)
+            return vt_cli_usage_error("figure", usage, "which figure? NAME or all");
     }
     unsigned formats;
     if (parse_formats(fmt, &formats))
@@ -141,7 +155,10 @@ int vt_cmd_figure(int argc, char **argv)
     const fig_entry *tables[2] = {vt_fig_paper, vt_fig_more};
     for (int t = 0; t < 2; t++)
         for (const fig_entry *e = tables[t]; e->name; e++) {
-            if (one && e != one)
+            int wanted = all;
+            for (int k = 0; k < n_chosen; k++)
+                wanted |= chosen[k] == e;
+            if (!wanted)
                 continue;
             vt_err_clear(&err);
             int rc = e->make(&ctx, e->name);
@@ -155,8 +172,8 @@ int vt_cmd_figure(int argc, char **argv)
         }
     vt_an_summary_free(ctx.sum);
     if (failed)
-        return one ? VT_EXIT_FAIL
-                   : vt_cli_failf("%d figure%s not drawn (see above); %d drawn", failed,
+        return n_chosen == 1 ? VT_EXIT_FAIL
+                             : vt_cli_failf("%d figure%s not drawn (see above); %d drawn", failed,
                                   failed == 1 ? "" : "s", made);
     return VT_EXIT_OK;
 }

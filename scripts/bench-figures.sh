@@ -15,8 +15,7 @@ cores=${JOBS:-$(nproc)}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 /usr/bin/time -f "%e %U %S" -o "$tmp/t_sweep" "$VT" sweep -o "$tmp/sweep" -q --H 1:30 --gamma 2,3 "${J[@]}"
-/usr/bin/time -f "%e %U %S" -o "$tmp/t_fig" sh -c "
-  for f in fig1 fig2 fig3; do \"$VT\" figure \$f --sweep \"$tmp/sweep\" -o \"$tmp/fig\" >/dev/null || exit 1; done"
+/usr/bin/time -f "%e %U %S" -o "$tmp/t_fig" "$VT" figure fig1,fig2,fig3 --sweep "$tmp/sweep" -o "$tmp/fig" >/dev/null
 read -r ws us ss < "$tmp/t_sweep"
 read -r wf uf sf < "$tmp/t_fig"
 awk -v ws="$ws" -v us="$us" -v ss="$ss" -v wf="$wf" -v uf="$uf" -v sf="$sf" -v n="$cores" \
