@@ -644,11 +644,15 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
     const double *restrict inv_m = s->inv_m, *restrict inv_i = s->inv_i;
     const double *restrict xb = s->xb, *restrict yb = s->yb;
-    /* Two disks at a time in SSE2 vectors (GCC vector extensions): the same IEEE operations in
-     * the same order per disk as the scalar tail, so the results do not depend on the width. */
-    v2d lo_x = {INFINITY, INFINITY}, hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
+    /* Four disks at a time with AVX2, else two in SSE2 vectors (GCC vector extensions): the same
+     * IEEE operations in the same order per disk as the scalar tail, so the results do not depend
+     * on the width. */
+    double box[4];
     int i = 0;
-    for (; i + 2 <= n; i += 2) {
+    if (s->use_avx2)
+        i = vt_sim_kernel_avx2_drift(s, hdt, dt, box);
+    v2d lo_x = {INFINITY, INFINITY}, hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
+    for (; !s->use_avx2 && i + 2 <= n; i += 2) {
         v2d im = ld2(inv_m + i), ii = ld2(inv_i + i);
         v2d fxi = ld2(fx + i), fyi = ld2(fy + i), tqi = ld2(tq + i);
         v2d vxi = ld2(vx + i) + hdt * fxi * im;
@@ -674,6 +678,12 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     }
     double lx = lo_x[0] < lo_x[1] ? lo_x[0] : lo_x[1], hx = hi_x[0] > hi_x[1] ? hi_x[0] : hi_x[1];
     double ly = lo_y[0] < lo_y[1] ? lo_y[0] : lo_y[1], hy = hi_y[0] > hi_y[1] ? hi_y[0] : hi_y[1];
+    if (s->use_avx2) {
+        lx = box[0];
+        hx = box[1];
+        ly = box[2];
+        hy = box[3];
+    }
     for (; i < n; i++) {
         double im = inv_m[i], ii = inv_i[i];
         double vxi = vx[i] + hdt * fx[i] * im;
@@ -706,7 +716,8 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     const double yhi = ylo + s->box_h;
     const double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
     const double *restrict a = s->a;
-    for (i = 0; i + 2 <= n; i += 2) {
+    i = s->use_avx2 ? vt_sim_kernel_avx2_kick(s, hdt) : 0;
+    for (; !s->use_avx2 && i + 2 <= n; i += 2) {
         v2d im = ld2(inv_m + i);
         st2(vx + i, ld2(vx + i) + hdt * ld2(gx + i) * im);
         st2(vy + i, ld2(vy + i) + hdt * ld2(gy + i) * im);

@@ -119,5 +119,8 @@ int vt_sim_kernel_avx2_select(vt_sim *s);
  * out, and the new history in the list. The others (contacts that begin or end) are left to the
  * scalar edge code, their history untouched. */
 void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m);
+/* The half-kicks and the drift of vt_sim_step, 4 disks at a time (see there). */
+int vt_sim_kernel_avx2_drift(vt_sim *s, double hdt, double dt, double box[4]);
+int vt_sim_kernel_avx2_kick(vt_sim *s, double hdt);
 
 #endif

@@ -7,6 +7,7 @@
  * those of the scalar code. The forces are summed afterwards by the scalar loop in list order, so
  * the summation order does not change either. Only compiled into functions marked for AVX2 and
  * called when the CPU has it (vt_sim_kernel_avx2_supported). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -287,6 +288,84 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
     }
 }
 
+/* The first half-kick and the drift of vt_sim_step for the disks 0 .. 4⌊n/4⌋−1, 4 at a time,
+ * each lane the scalar expressions of the tail loop there. Returns where the tail starts; the
+ * displacement box of those disks in box (lo x, hi x, lo y, hi y). */
+__attribute__((target("avx2"))) int vt_sim_kernel_avx2_drift(vt_sim *s, double hdt_, double dt_,
+                                                             double box[4])
+{
+    const int n = s->n;
+    const __m256d hdt = _mm256_set1_pd(hdt_), dt = _mm256_set1_pd(dt_);
+    __m256d lo_x = _mm256_set1_pd(INFINITY), hi_x = _mm256_set1_pd(-INFINITY);
+    __m256d lo_y = lo_x, hi_y = hi_x;
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const __m256d im = _mm256_loadu_pd(s->inv_m + i), ii = _mm256_loadu_pd(s->inv_i + i);
+        const __m256d fx = _mm256_loadu_pd(s->fx + i), fy = _mm256_loadu_pd(s->fy + i);
+        const __m256d tq = _mm256_loadu_pd(s->tq + i);
+        /* v + (dt/2) f / m as v + ((dt/2) f) (1/m) */
+        const __m256d kx = _mm256_mul_pd(_mm256_mul_pd(hdt, fx), im);
+        const __m256d ky = _mm256_mul_pd(_mm256_mul_pd(hdt, fy), im);
+        const __m256d kw = _mm256_mul_pd(_mm256_mul_pd(hdt, tq), ii);
+        const __m256d vx = _mm256_add_pd(_mm256_loadu_pd(s->vx + i), kx);
+        const __m256d vy = _mm256_add_pd(_mm256_loadu_pd(s->vy + i), ky);
+        const __m256d om = _mm256_add_pd(_mm256_loadu_pd(s->w + i), kw);
+        _mm256_storeu_pd(s->vx + i, vx);
+        _mm256_storeu_pd(s->vy + i, vy);
+        _mm256_storeu_pd(s->w + i, om);
+        _mm256_storeu_pd(s->px + i, _mm256_add_pd(vx, kx));
+        _mm256_storeu_pd(s->py + i, _mm256_add_pd(vy, ky));
+        _mm256_storeu_pd(s->pw + i, _mm256_add_pd(om, kw));
+        const __m256d x = _mm256_add_pd(_mm256_loadu_pd(s->x + i), _mm256_mul_pd(dt, vx));
+        const __m256d y = _mm256_add_pd(_mm256_loadu_pd(s->y + i), _mm256_mul_pd(dt, vy));
+        _mm256_storeu_pd(s->x + i, x);
+        _mm256_storeu_pd(s->y + i, y);
+        _mm256_storeu_pd(s->th + i,
+                         _mm256_add_pd(_mm256_loadu_pd(s->th + i), _mm256_mul_pd(dt, om)));
+        const __m256d dx = _mm256_sub_pd(x, _mm256_loadu_pd(s->xb + i));
+        const __m256d dy = _mm256_sub_pd(y, _mm256_loadu_pd(s->yb + i));
+        /* lo = dx < lo ? dx : lo, and so on */
+        lo_x = _mm256_blendv_pd(lo_x, dx, _mm256_cmp_pd(dx, lo_x, _CMP_LT_OQ));
+        hi_x = _mm256_blendv_pd(hi_x, dx, _mm256_cmp_pd(dx, hi_x, _CMP_GT_OQ));
+        lo_y = _mm256_blendv_pd(lo_y, dy, _mm256_cmp_pd(dy, lo_y, _CMP_LT_OQ));
+        hi_y = _mm256_blendv_pd(hi_y, dy, _mm256_cmp_pd(dy, hi_y, _CMP_GT_OQ));
+    }
+    double l[4][4];
+    _mm256_storeu_pd(l[0], lo_x);
+    _mm256_storeu_pd(l[1], hi_x);
+    _mm256_storeu_pd(l[2], lo_y);
+    _mm256_storeu_pd(l[3], hi_y);
+    box[0] = box[2] = INFINITY;
+    box[1] = box[3] = -INFINITY;
+    for (int q = 0; q < 4; q++) {
+        box[0] = l[0][q] < box[0] ? l[0][q] : box[0];
+        box[1] = l[1][q] > box[1] ? l[1][q] : box[1];
+        box[2] = l[2][q] < box[2] ? l[2][q] : box[2];
+        box[3] = l[3][q] > box[3] ? l[3][q] : box[3];
+    }
+    return i;
+}
+
+/* The second half-kick of vt_sim_step for the disks 0 .. 4⌊n/4⌋−1; returns where the tail
+ * starts. */
+__attribute__((target("avx2"))) int vt_sim_kernel_avx2_kick(vt_sim *s, double hdt_)
+{
+    const int n = s->n;
+    const __m256d hdt = _mm256_set1_pd(hdt_);
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const __m256d im = _mm256_loadu_pd(s->inv_m + i);
+        const __m256d kx = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_loadu_pd(s->gx + i)), im);
+        const __m256d ky = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_loadu_pd(s->gy + i)), im);
+        const __m256d kw = _mm256_mul_pd(_mm256_mul_pd(hdt, _mm256_loadu_pd(s->gt + i)),
+                                         _mm256_loadu_pd(s->inv_i + i));
+        _mm256_storeu_pd(s->vx + i, _mm256_add_pd(_mm256_loadu_pd(s->vx + i), kx));
+        _mm256_storeu_pd(s->vy + i, _mm256_add_pd(_mm256_loadu_pd(s->vy + i), ky));
+        _mm256_storeu_pd(s->w + i, _mm256_add_pd(_mm256_loadu_pd(s->w + i), kw));
+    }
+    return i;
+}
+
 #else /* no x86: the scalar loop only */
 
 int vt_sim_kernel_avx2_supported(void)
@@ -304,6 +383,28 @@ void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m)
 {
     (void)s;
     (void)m;
+}
+
+void vt_sim_kernel_avx2_pack(vt_sim *s)
+{
+    (void)s;
+}
+
+int vt_sim_kernel_avx2_drift(vt_sim *s, double hdt, double dt, double box[4])
+{
+    (void)s;
+    (void)hdt;
+    (void)dt;
+    box[0] = box[2] = INFINITY;
+    box[1] = box[3] = -INFINITY;
+    return 0;
+}
+
+int vt_sim_kernel_avx2_kick(vt_sim *s, double hdt)
+{
+    (void)s;
+    (void)hdt;
+    return 0;
 }
 
 #endif
