@@ -61,6 +61,7 @@ void vt_sim_free(vt_sim *s)
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++)
         free(*arrays[k]);
     free(s->rec);
+    free(s->acc);
     free(s->wall_lo);
     free(s->wall_hi);
     vt_sim_list_free(&s->nb);
@@ -122,6 +123,7 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->wall_lo = xcalloc(un, sizeof(vt_sim_pair), &fail);
     s->wall_hi = xcalloc(un, sizeof(vt_sim_pair), &fail);
     s->rec = xcalloc(8 * un, sizeof(double), &fail);
+    s->acc = xcalloc(8 * un, sizeof(double), &fail);
     /* Empty lists until the first build. */
     s->nb.start = xcalloc(un + 1, sizeof(int), &fail);
     s->nb_old.start = xcalloc(un + 1, sizeof(int), &fail);
@@ -477,86 +479,33 @@ static int pair_forces_scalar(vt_sim *s, const law_consts *L)
     return contacts;
 }
 
-/* The same sums with the selection and the ongoing law done 4 pairs at a time by the AVX2 kernel;
- * contacts that begin or end take the scalar path. Same operations in the same order as
- * pair_forces_scalar: rows with nothing touching add zero to their totals there, which changes
- * nothing (a total is never −0: it starts at +0 or −m g and only exact cancellation gives 0). */
-static int pair_forces_avx2(vt_sim *s, const law_consts *L)
+/* A touching entry that is not an ongoing contact (it begins or ends), for the AVX2 kernel's
+ * sums: pair_force's contributions in o = fxv, fyv, ftv, gxv, gyv, gtv. */
+int vt_sim_pair_edge(vt_sim *s, int i, int k, int *contacts, double o[6])
+{
+    const law_consts L = law_of(s);
+    const int j = s->nb.j[k];
+    const double dx = s->x[i] - s->x[j] - s->nb.shift[k], dy = s->y[i] - s->y[j];
+    pair_out po;
+    if (!pair_force(s, &L, i, k, dx, dy, contacts, &po))
+        return 0;
+    o[0] = po.fxv;
+    o[1] = po.fyv;
+    o[2] = po.ftv;
+    o[3] = po.gxv;
+    o[4] = po.gyv;
+    o[5] = po.gtv;
+    return 1;
+}
+
+/* The same sums with the selection, the ongoing law and the summation done 4 lanes at a time by
+ * the AVX2 kernel (vt_kernel_avx2.c); contacts that begin or end take the scalar law. */
+static int pair_forces_avx2(vt_sim *s)
 {
     vt_sim_kernel_avx2_pack(s);
     const int m = vt_sim_kernel_avx2_select(s);
     vt_sim_kernel_avx2_ongoing(s, m);
-    const vt_sim_touch *t = &s->touch;
-    const vt_sim_list *nb = &s->nb;
-    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
-    double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
-    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
-    const int *restrict ti = t->i, *restrict tj = t->j, *restrict tk = t->k;
-    const unsigned char *restrict ongoing = t->ongoing;
-    const double *restrict out = t->out;
-    int contacts = 0, cur = -1;
-    double ai = 0, fxi = 0, fyi = 0, tqi = 0, gxi = 0, gyi = 0, gti = 0;
-    for (int c = 0; c < m; c++) {
-        const int i = ti[c], j = tj[c], k = tk[c];
-        if (i != cur) {
-            if (cur >= 0) {
-                fx[cur] += fxi;
-                fy[cur] += fyi;
-                tq[cur] += tqi;
-                gx[cur] += gxi;
-                gy[cur] += gyi;
-                gt[cur] += gti;
-            }
-            cur = i;
-            ai = a[i];
-            fxi = fyi = tqi = gxi = gyi = gti = 0;
-        }
-        if (ongoing[c >> 2] >> (c & 3) & 1) {
-            /* Ongoing: the kernel's results are those of contact_ongoing (history written). */
-            contacts++;
-            const double *o = out + 4 * c;
-            const double fxv = o[0], fyv = o[1], tai = o[2], taj = o[3];
-            fxi += fxv;
-            fyi += fyv;
-            tqi -= tai;
-            gxi += fxv;
-            gyi += fyv;
-            gti -= tai;
-            fx[j] -= fxv;
-            fy[j] -= fyv;
-            tq[j] -= taj;
-            gx[j] -= fxv;
-            gy[j] -= fyv;
-            gt[j] -= taj;
-            continue;
-        }
-        pair_out o;
-        const double dx = x[i] - x[j] - nb->shift[k], dy = y[i] - y[j];
-        if (!pair_force(s, L, i, k, dx, dy, &contacts, &o))
-            continue;
-        const double aj = a[j];
-        fxi += o.fxv;
-        fyi += o.fyv;
-        tqi -= ai * o.ftv;
-        gxi += o.gxv;
-        gyi += o.gyv;
-        gti -= ai * o.gtv;
-        fx[j] -= o.fxv;
-        fy[j] -= o.fyv;
-        tq[j] -= aj * o.ftv;
-        gx[j] -= o.gxv;
-        gy[j] -= o.gyv;
-        gt[j] -= aj * o.gtv;
-    }
-    if (cur >= 0) {
-        fx[cur] += fxi;
-        fy[cur] += fyi;
-        tq[cur] += tqi;
-        gx[cur] += gxi;
-        gy[cur] += gyi;
-        gt[cur] += gti;
-    }
-    return contacts;
+    return vt_sim_kernel_avx2_sum(s, m);
 }
 
 /* Forces at the current positions, with the bottom plate at ylo moving with vlo; predicted
@@ -570,20 +519,19 @@ static vt_status compute_forces(vt_sim *s, double ylo, double vlo, vt_err *err)
             return st;
     }
     int contacts = 0;
-    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
-    double *restrict gx = s->gx, *restrict gy = s->gy, *restrict gt = s->gt;
-    const size_t bytes = (size_t)n * sizeof *fx;
-    memset(fx, 0, bytes);
-    memset(gx, 0, bytes);
-    memset(tq, 0, bytes);
-    memset(gt, 0, bytes);
-    memcpy(fy, s->weight, bytes);
-    memcpy(gy, s->weight, bytes);
-    const law_consts L = law_of(s);
-    if (s->use_avx2)
-        contacts = pair_forces_avx2(s, &L);
-    else
+    if (s->use_avx2) {
+        contacts = pair_forces_avx2(s); /* sets every total */
+    } else {
+        const size_t bytes = (size_t)n * sizeof *s->fx;
+        memset(s->fx, 0, bytes);
+        memset(s->gx, 0, bytes);
+        memset(s->tq, 0, bytes);
+        memset(s->gt, 0, bytes);
+        memcpy(s->fy, s->weight, bytes);
+        memcpy(s->gy, s->weight, bytes);
+        const law_consts L = law_of(s);
         contacts = pair_forces_scalar(s, &L);
+    }
     const double *restrict y = s->y, *restrict a = s->a;
     if (s->walls_on) {
         const double yhi = ylo + s->box_h;

@@ -71,6 +71,8 @@ struct vt_sim {
     vt_sim_touch touch;    /* scratch of the AVX2 force kernel */
     double *rec;           /* [8 n] per disk x, y, px, py, vx, vy, w, a: what the AVX2 kernel
                               reads of a disk, in one cache line (packed each step) */
+    double *acc;           /* [8 n] per disk fx, fy, tq, 0, gx, gy, gt, 0: the AVX2 kernel's
+                              force totals while it sums (copied to fx .. gt at the end) */
     int use_avx2;          /* 1: forces through the AVX2 kernel (CPU checked at creation); the
                               scalar loop gives the same bits */
     int *tmp_i, *tmp_j;    /* candidate pairs while building */
@@ -119,6 +121,11 @@ int vt_sim_kernel_avx2_select(vt_sim *s);
  * out, and the new history in the list. The others (contacts that begin or end) are left to the
  * scalar edge code, their history untouched. */
 void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m);
+/* The force totals from the touches (pair_forces_scalar's sums and order, lane by lane);
+ * returns the number of overlapping pairs. Edges go through vt_sim_pair_edge. */
+int vt_sim_kernel_avx2_sum(vt_sim *s, int m);
+/* vt_engine.c: a touching entry that begins or ends through the scalar law. */
+int vt_sim_pair_edge(vt_sim *s, int i, int k, int *contacts, double o[6]);
 /* The half-kicks and the drift of vt_sim_step, 4 disks at a time (see there). */
 int vt_sim_kernel_avx2_drift(vt_sim *s, double hdt, double dt, double box[4]);
 int vt_sim_kernel_avx2_kick(vt_sim *s, double hdt);

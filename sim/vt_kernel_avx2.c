@@ -288,6 +288,82 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
     }
 }
 
+/* pair_forces_scalar's sums, with each disk's (fx, fy, tq) and (gx, gy, gt) as the first three
+ * lanes of a vector: lane by lane the same additions in the same order (x − y is x + (−y) in
+ * IEEE arithmetic, so the torque lane may add −a_i F_s). The totals live in s->acc while
+ * summing and are copied to fx .. gt at the end. */
+__attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
+{
+    const int n = s->n;
+    const vt_sim_touch *t = &s->touch;
+    double *acc = s->acc;
+    const double *a = s->a;
+    for (int i = 0; i < n; i++) {
+        const __m256d f0 = _mm256_setr_pd(0.0, s->weight[i], 0.0, 0.0);
+        _mm256_storeu_pd(acc + 8 * i, f0);
+        _mm256_storeu_pd(acc + 8 * i + 4, f0);
+    }
+    const __m256d neg2 = _mm256_setr_pd(0.0, 0.0, -0.0, 0.0); /* negates lane 2 */
+    const __m256d keep3 = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, -1, -1, 0));
+    int contacts = 0, cur = -1;
+    __m256d fi = _mm256_setzero_pd(), gi = fi, ai = fi;
+    for (int c = 0; c < m; c++) {
+        const int i = t->i[c], j = t->j[c];
+        if (i != cur) {
+            if (cur >= 0) {
+                double *ac = acc + 8 * cur;
+                _mm256_storeu_pd(ac, _mm256_add_pd(_mm256_loadu_pd(ac), fi));
+                _mm256_storeu_pd(ac + 4, _mm256_add_pd(_mm256_loadu_pd(ac + 4), gi));
+            }
+            cur = i;
+            ai = _mm256_set1_pd(a[i]);
+            fi = gi = _mm256_setzero_pd();
+        }
+        __m256d vf_i, vf_j, vg_i, vg_j;
+        if (t->ongoing[c >> 2] >> (c & 3) & 1) {
+            /* out = (fxv, fyv, a_i F_s, a_j F_s); gx = fx for an ongoing contact */
+            const __m256d o = _mm256_loadu_pd(t->out + 4 * c);
+            vf_i = vg_i = _mm256_and_pd(_mm256_xor_pd(o, neg2), keep3);
+            vf_j = vg_j = _mm256_and_pd(_mm256_permute4x64_pd(o, 0xF4), keep3); /* 0, 1, 3 */
+            contacts++;
+        } else {
+            double e[6];
+            if (!vt_sim_pair_edge(s, i, t->k[c], &contacts, e))
+                continue;
+            const __m256d aj = _mm256_set1_pd(a[j]);
+            const __m256d f = _mm256_setr_pd(e[0], e[1], e[2], 0.0);
+            const __m256d g = _mm256_setr_pd(e[3], e[4], e[5], 0.0);
+            /* lane 2: a_i F_s (negated for i) and a_j F_s */
+            const __m256d f2 = _mm256_blend_pd(f, _mm256_mul_pd(ai, f), 4);
+            const __m256d g2 = _mm256_blend_pd(g, _mm256_mul_pd(ai, g), 4);
+            vf_i = _mm256_xor_pd(f2, neg2);
+            vg_i = _mm256_xor_pd(g2, neg2);
+            vf_j = _mm256_blend_pd(f, _mm256_mul_pd(aj, f), 4);
+            vg_j = _mm256_blend_pd(g, _mm256_mul_pd(aj, g), 4);
+        }
+        fi = _mm256_add_pd(fi, vf_i);
+        gi = _mm256_add_pd(gi, vg_i);
+        double *aj_ = acc + 8 * j;
+        _mm256_storeu_pd(aj_, _mm256_sub_pd(_mm256_loadu_pd(aj_), vf_j));
+        _mm256_storeu_pd(aj_ + 4, _mm256_sub_pd(_mm256_loadu_pd(aj_ + 4), vg_j));
+    }
+    if (cur >= 0) {
+        double *ac = acc + 8 * cur;
+        _mm256_storeu_pd(ac, _mm256_add_pd(_mm256_loadu_pd(ac), fi));
+        _mm256_storeu_pd(ac + 4, _mm256_add_pd(_mm256_loadu_pd(ac + 4), gi));
+    }
+    for (int i = 0; i < n; i++) {
+        const double *ac = acc + 8 * i;
+        s->fx[i] = ac[0];
+        s->fy[i] = ac[1];
+        s->tq[i] = ac[2];
+        s->gx[i] = ac[4];
+        s->gy[i] = ac[5];
+        s->gt[i] = ac[6];
+    }
+    return contacts;
+}
+
 /* The first half-kick and the drift of vt_sim_step for the disks 0 .. 4⌊n/4⌋−1, 4 at a time,
  * each lane the scalar expressions of the tail loop there. Returns where the tail starts; the
  * displacement box of those disks in box (lo x, hi x, lo y, hi y). */
@@ -404,6 +480,13 @@ int vt_sim_kernel_avx2_kick(vt_sim *s, double hdt)
 {
     (void)s;
     (void)hdt;
+    return 0;
+}
+
+int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
+{
+    (void)s;
+    (void)m;
     return 0;
 }
 
