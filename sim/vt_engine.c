@@ -693,8 +693,13 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
 void vt_sim_get_view(vt_sim *s, vt_sim_view *v)
 {
     for (int i = 0; i < s->n; i++) {
-        double x = fmod(s->x[i], s->width);
-        s->xw[i] = x < 0 ? x + s->width : x;
+        double x = s->x[i];
+        /* fmod(x, w) is x itself on [0, w), the common case: skip the call. */
+        if (!(x >= 0 && x < s->width)) {
+            x = fmod(x, s->width);
+            x = x < 0 ? x + s->width : x;
+        }
+        s->xw[i] = x;
     }
     v->n = s->n;
     v->x = s->xw;

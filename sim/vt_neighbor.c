@@ -29,9 +29,9 @@ static inline double nearest_int(double q)
 }
 
 /* x wrapped into [0, w): any nearby value will do for the candidate test (see above). */
-static inline double wrap(double x, double w)
+static inline double wrap(double x, double w, double inv_w)
 {
-    double k = (double)(long long)(x / w);
+    double k = (double)(long long)(x * inv_w);
     double r = x - w * k;
     if (r < 0)
         r += w;
@@ -153,9 +153,9 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
     int *restrict head = s->cell_head, *restrict next = s->cell_next;
     for (int c = 0; c < ncell; c++)
         head[c] = -1;
-    const double inv_cw = 1.0 / cw, inv_ch = 1.0 / ch;
+    const double inv_cw = 1.0 / cw, inv_ch = 1.0 / ch, inv_w = 1.0 / w;
     for (int i = n - 1; i >= 0; i--) {
-        xw[i] = wrap(x[i], w);
+        xw[i] = wrap(x[i], w, inv_w);
         int cx = (int)(xw[i] * inv_cw);
         if (cx >= ncx)
             cx = ncx - 1;
@@ -263,14 +263,19 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
                 const double sum = a[i] + a[j];
                 L->sum[e] = sum;
                 L->sum2[e] = sum * sum;
-                L->me[e] = m[i] * m[j] / (m[i] + m[j]);
-                L->shift[e] = w * nearest_int((x[i] - x[j]) / w);
                 while (b < b1 && O->j[b] < j)
                     b++;
                 if (b < b1 && O->j[b] == j) {
+                    /* Listed before: m_e is the same function of (i, j), and the image is the
+                     * same, since the pair stayed within reach < width / 2 of it (its separation
+                     * moved by less than a skin since the last build). No division. */
+                    L->me[e] = O->me[b];
+                    L->shift[e] = O->shift[b];
                     L->active[e] = O->active[b];
                     L->hist[e] = O->hist[b];
                 } else {
+                    L->me[e] = m[i] * m[j] / (m[i] + m[j]);
+                    L->shift[e] = w * nearest_int((x[i] - x[j]) / w);
                     L->active[e] = 0;
                     L->hist[e] = (vt_sim_hist){0};
                 }
