@@ -43,8 +43,8 @@ typedef struct vt_sim_list {
  * contact law evaluated for each of them 4 at a time (vt_kernel_avx2.c). Sized with the list. */
 typedef struct vt_sim_touch {
     int *k, *i, *j, *act;  /* entry, its two disks, and whether it was active */
-    unsigned char *ongoing; /* [groups of 4] bit l: touch 4 g + l is an ongoing contact, whose
-                               new history the kernel has written to the list */
+    unsigned char *ongoing; /* 1: an ongoing contact, whose new history the kernel has written
+                               to the list */
     double *out;           /* [4 per touch] fxv, fyv (force on i, dyn), a_i F_s, a_j F_s (dyn cm)
                               of an ongoing contact */
     int cap;

@@ -8,6 +8,7 @@
  * the summation order does not change either. Only compiled into functions marked for AVX2 and
  * called when the CPU has it (vt_sim_kernel_avx2_supported). */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -51,7 +52,7 @@ int vt_sim_kernel_touch_reserve(vt_sim_touch *t, int entries)
     for (size_t q = 0; q < sizeof ip / sizeof ip[0]; q++)
         if (!(*ip[q] = malloc(un * sizeof(int))))
             return -1;
-    if (!(t->ongoing = malloc(un / 4 + 1)) || !(t->out = malloc(4 * un * sizeof(double))))
+    if (!(t->ongoing = malloc(un)) || !(t->out = malloc(4 * un * sizeof(double))))
         return -1;
     t->cap = nc;
     return 0;
@@ -265,7 +266,10 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         const __m128i act = _mm_loadu_si128((const __m128i *)(t->act + c));
         const int on = _mm256_movemask_pd(_mm256_cmp_pd(ov, zero, _CMP_GT_OQ)) &
                        _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
-        t->ongoing[c >> 2] = (unsigned char)on;
+        /* one byte per touch: bits of `on` spread out (bit l to byte l) */
+        const uint32_t bytes = (uint32_t)(on & 1) | (uint32_t)(on & 2) << 7 |
+                               (uint32_t)(on & 4) << 14 | (uint32_t)(on & 8) << 21;
+        memcpy(t->ongoing + c, &bytes, sizeof bytes);
         /* Per touch: fxv, fyv, a_i F_s, a_j F_s; per ongoing entry: its new history. */
         __m256d o0 = fxv, o1 = fyv, o2 = _mm256_mul_pd(ai, ft), o3 = _mm256_mul_pd(aj, ft);
         transpose4(&o0, &o1, &o2, &o3);
@@ -320,7 +324,7 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
             fi = gi = _mm256_setzero_pd();
         }
         __m256d vf_i, vf_j, vg_i, vg_j;
-        if (t->ongoing[c >> 2] >> (c & 3) & 1) {
+        if (t->ongoing[c]) {
             /* out = (fxv, fyv, a_i F_s, a_j F_s); gx = fx for an ongoing contact */
             const __m256d o = _mm256_loadu_pd(t->out + 4 * c);
             vf_i = vg_i = _mm256_and_pd(_mm256_xor_pd(o, neg2), keep3);
