@@ -302,7 +302,18 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
     const vt_sim_touch *t = &s->touch;
     double *acc = s->acc;
     const double *a = s->a;
-    for (int i = 0; i < n; i++) {
+    /* Totals start at (0, −m g, 0): rows from columns, 4 disks at a time. */
+    int i0 = 0;
+    for (; i0 + 4 <= n; i0 += 4) {
+        __m256d r0 = _mm256_setzero_pd(), r1 = _mm256_loadu_pd(s->weight + i0), r2 = r0, r3 = r0;
+        transpose4(&r0, &r1, &r2, &r3);
+        const __m256d r[4] = {r0, r1, r2, r3};
+        for (int l = 0; l < 4; l++) {
+            _mm256_storeu_pd(acc + 8 * (i0 + l), r[l]);
+            _mm256_storeu_pd(acc + 8 * (i0 + l) + 4, r[l]);
+        }
+    }
+    for (int i = i0; i < n; i++) {
         const __m256d f0 = _mm256_setr_pd(0.0, s->weight[i], 0.0, 0.0);
         _mm256_storeu_pd(acc + 8 * i, f0);
         _mm256_storeu_pd(acc + 8 * i + 4, f0);
@@ -356,7 +367,23 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
         _mm256_storeu_pd(ac, _mm256_add_pd(_mm256_loadu_pd(ac), fi));
         _mm256_storeu_pd(ac + 4, _mm256_add_pd(_mm256_loadu_pd(ac + 4), gi));
     }
-    for (int i = 0; i < n; i++) {
+    /* Back to the per-disk arrays: columns from rows, 4 disks at a time. */
+    for (i0 = 0; i0 + 4 <= n; i0 += 4) {
+        const double *ac = acc + 8 * i0;
+        __m256d f0 = _mm256_loadu_pd(ac), f1 = _mm256_loadu_pd(ac + 8);
+        __m256d f2 = _mm256_loadu_pd(ac + 16), f3 = _mm256_loadu_pd(ac + 24);
+        __m256d g0 = _mm256_loadu_pd(ac + 4), g1 = _mm256_loadu_pd(ac + 12);
+        __m256d g2 = _mm256_loadu_pd(ac + 20), g3 = _mm256_loadu_pd(ac + 28);
+        transpose4(&f0, &f1, &f2, &f3);
+        transpose4(&g0, &g1, &g2, &g3);
+        _mm256_storeu_pd(s->fx + i0, f0);
+        _mm256_storeu_pd(s->fy + i0, f1);
+        _mm256_storeu_pd(s->tq + i0, f2);
+        _mm256_storeu_pd(s->gx + i0, g0);
+        _mm256_storeu_pd(s->gy + i0, g1);
+        _mm256_storeu_pd(s->gt + i0, g2);
+    }
+    for (int i = i0; i < n; i++) {
         const double *ac = acc + 8 * i;
         s->fx[i] = ac[0];
         s->fy[i] = ac[1];
