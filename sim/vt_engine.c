@@ -11,7 +11,14 @@
  *     error of up to γ dt / 2 = 5% of the velocity otherwise.
  * The first half-kick of each step uses the true forces of the current state (fx, fy, tq); the
  * second uses the step averages (gx, gy, gt), which equal the true end-of-step forces except for
- * contacts that began or ended during the step. */
+ * contacts that began or ended during the step.
+ *
+ * Speed. The disk–disk forces have two implementations that give the same bits: the scalar loop
+ * (pair_forces_scalar, the reference and the fallback) and, when the CPU has AVX2, the kernel of
+ * vt_kernel_avx2.c (select the touching list entries, evaluate ongoing contacts 4 at a time, sum
+ * 4 lanes at a time), with the contacts that begin or end going through the same scalar code.
+ * Both keep every IEEE operation of a contact and the summation order of the scalar loop; no FMA
+ * (-ffp-contract=off, target "avx2" only). The kicks and the drift are vectorised the same way. */
 #include "vt_engine.h"
 
 #include <math.h>

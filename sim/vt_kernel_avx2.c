@@ -154,7 +154,8 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_select(vt_sim *s)
         int a4;
         memcpy(&a4, L->active + k, sizeof a4);
         const __m128i act = _mm_cvtepu8_epi32(_mm_cvtsi32_si128(a4));
-        const int amask = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
+        const int amask =
+            _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
         int mask = _mm256_movemask_pd(near) | amask;
         if (ne - k < 4)
             mask &= (1 << (ne - k)) - 1;
@@ -199,13 +200,15 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         __m256d xi = _mm256_loadu_pd(rec + 8 * ic[0]), yi = _mm256_loadu_pd(rec + 8 * ic[1]);
         __m256d pxi = _mm256_loadu_pd(rec + 8 * ic[2]), pyi = _mm256_loadu_pd(rec + 8 * ic[3]);
         transpose4(&xi, &yi, &pxi, &pyi);
-        __m256d vxi = _mm256_loadu_pd(rec + 8 * ic[0] + 4), vyi = _mm256_loadu_pd(rec + 8 * ic[1] + 4);
+        __m256d vxi = _mm256_loadu_pd(rec + 8 * ic[0] + 4);
+        __m256d vyi = _mm256_loadu_pd(rec + 8 * ic[1] + 4);
         __m256d wi = _mm256_loadu_pd(rec + 8 * ic[2] + 4), ai = _mm256_loadu_pd(rec + 8 * ic[3] + 4);
         transpose4(&vxi, &vyi, &wi, &ai);
         __m256d xj = _mm256_loadu_pd(rec + 8 * jc[0]), yj = _mm256_loadu_pd(rec + 8 * jc[1]);
         __m256d pxj = _mm256_loadu_pd(rec + 8 * jc[2]), pyj = _mm256_loadu_pd(rec + 8 * jc[3]);
         transpose4(&xj, &yj, &pxj, &pyj);
-        __m256d vxj = _mm256_loadu_pd(rec + 8 * jc[0] + 4), vyj = _mm256_loadu_pd(rec + 8 * jc[1] + 4);
+        __m256d vxj = _mm256_loadu_pd(rec + 8 * jc[0] + 4);
+        __m256d vyj = _mm256_loadu_pd(rec + 8 * jc[1] + 4);
         __m256d wj = _mm256_loadu_pd(rec + 8 * jc[2] + 4), aj = _mm256_loadu_pd(rec + 8 * jc[3] + 4);
         transpose4(&vxj, &vyj, &wj, &aj);
         /* (ds, fn) of each entry's history, as two vectors */
