@@ -197,16 +197,19 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         const int k0 = t->k[c], k1 = t->k[c + 1], k2 = t->k[c + 2], k3 = t->k[c + 3];
 #define GK(arr) _mm256_set_pd((arr)[k3], (arr)[k2], (arr)[k1], (arr)[k0])
         const double *rec = s->rec;
-        __m256d xi = _mm256_loadu_pd(rec + 8 * ic[0]), yi = _mm256_loadu_pd(rec + 8 * ic[1]);
-        __m256d pxi = _mm256_loadu_pd(rec + 8 * ic[2]), pyi = _mm256_loadu_pd(rec + 8 * ic[3]);
-        transpose4(&xi, &yi, &pxi, &pyi);
+        /* (x, y, px, py): only the differences i − j are needed, so subtract the records of
+         * each lane and transpose once; (vx, vy, ω, a): both disks' values are needed. */
+        __m256d ddx = _mm256_loadu_pd(rec + 8 * ic[0]), ddy = _mm256_loadu_pd(rec + 8 * ic[1]);
+        __m256d dvx = _mm256_loadu_pd(rec + 8 * ic[2]), dvy = _mm256_loadu_pd(rec + 8 * ic[3]);
+        ddx = _mm256_sub_pd(ddx, _mm256_loadu_pd(rec + 8 * jc[0])); /* rows: lanes 0 .. 3 */
+        ddy = _mm256_sub_pd(ddy, _mm256_loadu_pd(rec + 8 * jc[1]));
+        dvx = _mm256_sub_pd(dvx, _mm256_loadu_pd(rec + 8 * jc[2]));
+        dvy = _mm256_sub_pd(dvy, _mm256_loadu_pd(rec + 8 * jc[3]));
+        transpose4(&ddx, &ddy, &dvx, &dvy); /* columns: x, y, px, py of i minus those of j */
         __m256d vxi = _mm256_loadu_pd(rec + 8 * ic[0] + 4);
         __m256d vyi = _mm256_loadu_pd(rec + 8 * ic[1] + 4);
         __m256d wi = _mm256_loadu_pd(rec + 8 * ic[2] + 4), ai = _mm256_loadu_pd(rec + 8 * ic[3] + 4);
         transpose4(&vxi, &vyi, &wi, &ai);
-        __m256d xj = _mm256_loadu_pd(rec + 8 * jc[0]), yj = _mm256_loadu_pd(rec + 8 * jc[1]);
-        __m256d pxj = _mm256_loadu_pd(rec + 8 * jc[2]), pyj = _mm256_loadu_pd(rec + 8 * jc[3]);
-        transpose4(&xj, &yj, &pxj, &pyj);
         __m256d vxj = _mm256_loadu_pd(rec + 8 * jc[0] + 4);
         __m256d vyj = _mm256_loadu_pd(rec + 8 * jc[1] + 4);
         __m256d wj = _mm256_loadu_pd(rec + 8 * jc[2] + 4), aj = _mm256_loadu_pd(rec + 8 * jc[3] + 4);
@@ -219,15 +222,14 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
             _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k1].ds)), _mm_loadu_pd(&hist[k3].ds), 1);
         const __m256d ds_old = _mm256_unpacklo_pd(h02, h13), fn_old = _mm256_unpackhi_pd(h02, h13);
         /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
-        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), GK(L->shift));
-        const __m256d dy = _mm256_sub_pd(yi, yj);
+        const __m256d dx = _mm256_sub_pd(ddx, GK(L->shift));
+        const __m256d dy = ddy;
         /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap, v·n̂ */
         const __m256d r =
             _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
         const __m256d inv = _mm256_div_pd(one, r);
         const __m256d nx = _mm256_mul_pd(dx, inv), ny = _mm256_mul_pd(dy, inv);
         const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ai, aj), r);
-        const __m256d dvx = _mm256_sub_pd(pxi, pxj), dvy = _mm256_sub_pd(pyi, pyj);
         const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
         /* vt_half = (−hvx n_y + hvy n_x) − (a_i ω_i + a_j ω_j) */
         const __m256d hvx = _mm256_sub_pd(vxi, vxj), hvy = _mm256_sub_pd(vyi, vyj);
