@@ -325,10 +325,14 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
     }
     const __m256d neg2 = _mm256_setr_pd(0.0, 0.0, -0.0, 0.0); /* negates lane 2 */
     const __m256d keep3 = _mm256_castsi256_pd(_mm256_setr_epi64x(-1, -1, -1, 0));
+    /* Locals, so that the loop keeps them in registers across its stores. */
+    const int *restrict ti = t->i, *restrict tj = t->j, *restrict tk = t->k;
+    const unsigned char *restrict ongoing = t->ongoing;
+    const double *restrict out = t->out;
     int contacts = 0, cur = -1;
     __m256d fi = _mm256_setzero_pd(), gi = fi, ai = fi;
     for (int c = 0; c < m; c++) {
-        const int i = t->i[c], j = t->j[c];
+        const int i = ti[c], j = tj[c];
         if (i != cur) {
             if (cur >= 0) {
                 double *ac = acc + 8 * cur;
@@ -340,15 +344,18 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
             fi = gi = _mm256_setzero_pd();
         }
         __m256d vf_i, vf_j, vg_i, vg_j;
-        if (t->ongoing[c]) {
+        if (ongoing[c]) {
             /* out = (fxv, fyv, a_i F_s, a_j F_s); gx = fx for an ongoing contact */
-            const __m256d o = _mm256_loadu_pd(t->out + 4 * c);
+            const __m256d o = _mm256_loadu_pd(out + 4 * c);
             vf_i = vg_i = _mm256_and_pd(_mm256_xor_pd(o, neg2), keep3);
             vf_j = vg_j = _mm256_and_pd(_mm256_permute4x64_pd(o, 0xF4), keep3); /* 0, 1, 3 */
             contacts++;
         } else {
             double e[6];
-            if (!vt_sim_pair_edge(s, i, t->k[c], &contacts, e))
+            int edge_contacts = 0;
+            const int touched = vt_sim_pair_edge(s, i, tk[c], &edge_contacts, e);
+            contacts += edge_contacts;
+            if (!touched)
                 continue;
             const __m256d aj = _mm256_set1_pd(a[j]);
             const __m256d f = _mm256_setr_pd(e[0], e[1], e[2], 0.0);
