@@ -138,21 +138,26 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_select(vt_sim *s)
     vt_sim_touch *t = &s->touch;
     const int ne = L->start[s->n];
     int cnt = 0;
+    /* Locals, so that the loop keeps them in registers across its stores. */
+    const int *restrict li = L->i, *restrict lj = L->j;
+    const double *restrict rec = s->rec, *restrict shift = L->shift, *restrict sum2 = L->sum2;
+    const unsigned char *restrict active = L->active;
+    int *restrict tk = t->k, *restrict ti = t->i, *restrict tj = t->j, *restrict tact = t->act;
     for (int k = 0; k < ne; k += 4) {
         const __m128i vk = _mm_add_epi32(_mm_set1_epi32(k), _mm_setr_epi32(0, 1, 2, 3));
-        const __m128i vi = _mm_loadu_si128((const __m128i *)(L->i + k));
-        const __m128i vj = _mm_loadu_si128((const __m128i *)(L->j + k));
+        const __m128i vi = _mm_loadu_si128((const __m128i *)(li + k));
+        const __m128i vj = _mm_loadu_si128((const __m128i *)(lj + k));
         /* Lanes from the packed records: on the AMD cores this runs on, a 4-lane gather costs
          * more than four loads and a few shuffles. */
         __m256d xi, yi, xj, yj;
-        load_xy(s->rec, L->i + k, &xi, &yi);
-        load_xy(s->rec, L->j + k, &xj, &yj);
-        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), _mm256_loadu_pd(L->shift + k));
+        load_xy(rec, li + k, &xi, &yi);
+        load_xy(rec, lj + k, &xj, &yj);
+        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), _mm256_loadu_pd(shift + k));
         const __m256d dy = _mm256_sub_pd(yi, yj);
         const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
-        const __m256d near = _mm256_cmp_pd(r2, _mm256_loadu_pd(L->sum2 + k), _CMP_NGE_UQ);
+        const __m256d near = _mm256_cmp_pd(r2, _mm256_loadu_pd(sum2 + k), _CMP_NGE_UQ);
         int a4;
-        memcpy(&a4, L->active + k, sizeof a4);
+        memcpy(&a4, active + k, sizeof a4);
         const __m128i act = _mm_cvtepu8_epi32(_mm_cvtsi32_si128(a4));
         const int amask =
             _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
@@ -160,15 +165,15 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_select(vt_sim *s)
         if (ne - k < 4)
             mask &= (1 << (ne - k)) - 1;
         const __m128i sh = _mm_loadu_si128((const __m128i *)pack_lut[mask]);
-        _mm_storeu_si128((__m128i *)(t->k + cnt), _mm_shuffle_epi8(vk, sh));
-        _mm_storeu_si128((__m128i *)(t->i + cnt), _mm_shuffle_epi8(vi, sh));
-        _mm_storeu_si128((__m128i *)(t->j + cnt), _mm_shuffle_epi8(vj, sh));
-        _mm_storeu_si128((__m128i *)(t->act + cnt), _mm_shuffle_epi8(act, sh));
+        _mm_storeu_si128((__m128i *)(tk + cnt), _mm_shuffle_epi8(vk, sh));
+        _mm_storeu_si128((__m128i *)(ti + cnt), _mm_shuffle_epi8(vi, sh));
+        _mm_storeu_si128((__m128i *)(tj + cnt), _mm_shuffle_epi8(vj, sh));
+        _mm_storeu_si128((__m128i *)(tact + cnt), _mm_shuffle_epi8(act, sh));
         cnt += __builtin_popcount((unsigned)mask);
     }
     /* Whole groups of 4 for the law: pad with entry 0 (its results are never read). */
     for (int c = cnt; c < cnt + VT_SIM_LIST_PAD; c++)
-        t->k[c] = t->i[c] = t->j[c] = t->act[c] = 0;
+        tk[c] = ti[c] = tj[c] = tact[c] = 0;
     return cnt;
 }
 
@@ -190,13 +195,18 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
     const __m256d sign = _mm256_set1_pd(-0.0);
     const int truncate = s->shear_truncate;
     const __m256d ks_pos = _mm256_cmp_pd(ks, zero, _CMP_GT_OQ);
+    /* Locals, so that the loop keeps them in registers across its stores. */
+    const int *restrict tk = t->k, *restrict ti = t->i, *restrict tj = t->j, *restrict tact = t->act;
+    const double *restrict rec = s->rec, *restrict shift = L->shift, *restrict me = L->me;
+    vt_sim_hist *restrict hist = L->hist;
+    unsigned char *restrict ongoing = t->ongoing;
+    double *restrict outp = t->out;
     for (int c = 0; c < m; c += 4) {
         /* Disk values from the packed records (4×4 transposes); entry values from scalar
          * loads: on the AMD cores this runs on, a 4-lane gather costs more. */
-        const int *ic = t->i + c, *jc = t->j + c;
-        const int k0 = t->k[c], k1 = t->k[c + 1], k2 = t->k[c + 2], k3 = t->k[c + 3];
+        const int *ic = ti + c, *jc = tj + c;
+        const int k0 = tk[c], k1 = tk[c + 1], k2 = tk[c + 2], k3 = tk[c + 3];
 #define GK(arr) _mm256_set_pd((arr)[k3], (arr)[k2], (arr)[k1], (arr)[k0])
-        const double *rec = s->rec;
         /* (x, y, px, py): only the differences i − j are needed, so subtract the records of
          * each lane and transpose once; (vx, vy, ω, a): both disks' values are needed. */
         __m256d ddx = _mm256_loadu_pd(rec + 8 * ic[0]), ddy = _mm256_loadu_pd(rec + 8 * ic[1]);
@@ -215,14 +225,13 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         __m256d wj = _mm256_loadu_pd(rec + 8 * jc[2] + 4), aj = _mm256_loadu_pd(rec + 8 * jc[3] + 4);
         transpose4(&vxj, &vyj, &wj, &aj);
         /* (ds, fn) of each entry's history, as two vectors */
-        const vt_sim_hist *hist = L->hist;
         const __m256d h02 = _mm256_insertf128_pd(
             _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k0].ds)), _mm_loadu_pd(&hist[k2].ds), 1);
         const __m256d h13 = _mm256_insertf128_pd(
             _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k1].ds)), _mm_loadu_pd(&hist[k3].ds), 1);
         const __m256d ds_old = _mm256_unpacklo_pd(h02, h13), fn_old = _mm256_unpackhi_pd(h02, h13);
         /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
-        const __m256d dx = _mm256_sub_pd(ddx, GK(L->shift));
+        const __m256d dx = _mm256_sub_pd(ddx, GK(shift));
         const __m256d dy = ddy;
         /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap, v·n̂ */
         const __m256d r =
@@ -238,7 +247,7 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
             _mm256_add_pd(_mm256_mul_pd(_mm256_xor_pd(hvx, sign), ny), _mm256_mul_pd(hvy, nx)),
             spin);
         /* fn = (k_n δ + (−γ m_e) v_n + h fn_old) / (1 + h) */
-        const __m256d damping = _mm256_mul_pd(_mm256_mul_pd(ndamp, GK(L->me)), vn);
+        const __m256d damping = _mm256_mul_pd(_mm256_mul_pd(ndamp, GK(me)), vn);
         const __m256d fn = _mm256_mul_pd(
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(kn, ov), damping),
                           _mm256_mul_pd(h, fn_old)),
@@ -268,24 +277,24 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m
         const __m256d fyv = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
 #undef GK
         /* Ongoing lanes: active and still overlapping (the test of pair_force). */
-        const __m128i act = _mm_loadu_si128((const __m128i *)(t->act + c));
+        const __m128i act = _mm_loadu_si128((const __m128i *)(tact + c));
         const int on = _mm256_movemask_pd(_mm256_cmp_pd(ov, zero, _CMP_GT_OQ)) &
                        _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
         /* one byte per touch: bits of `on` spread out (bit l to byte l) */
         const uint32_t bytes = (uint32_t)(on & 1) | (uint32_t)(on & 2) << 7 |
                                (uint32_t)(on & 4) << 14 | (uint32_t)(on & 8) << 21;
-        memcpy(t->ongoing + c, &bytes, sizeof bytes);
+        memcpy(ongoing + c, &bytes, sizeof bytes);
         /* Per touch: fxv, fyv, a_i F_s, a_j F_s; per ongoing entry: its new history. */
         __m256d o0 = fxv, o1 = fyv, o2 = _mm256_mul_pd(ai, ft), o3 = _mm256_mul_pd(aj, ft);
         transpose4(&o0, &o1, &o2, &o3);
-        double *out = t->out + 4 * c;
+        double *out = outp + 4 * c;
         _mm256_storeu_pd(out, o0);
         _mm256_storeu_pd(out + 4, o1);
         _mm256_storeu_pd(out + 8, o2);
         _mm256_storeu_pd(out + 12, o3);
         __m256d n0 = ds, n1 = fn, n2 = ft, n3 = vn;
         transpose4(&n0, &n1, &n2, &n3);
-        vt_sim_hist *wh = L->hist;
+        vt_sim_hist *wh = hist;
         if (on & 1)
             _mm256_storeu_pd(&wh[k0].ds, n0);
         if (on & 2)
