@@ -25,6 +25,13 @@ int vt_cmd_export(int argc, char **argv);
 /* Print "vtube CMD: <message>" and the usage text to stderr; returns VT_EXIT_USAGE. */
 int vt_cli_usage_error(const char *cmd, const char *usage, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+/* After getopt_long returned '?' or ':' (with opterr = 0 and a leading ':' in the short
+ * options): name the unknown option or the option missing its value; returns VT_EXIT_USAGE. */
+int vt_cli_bad_option(const char *cmd, const char *usage, int c, char **argv);
+/* The one operand NAME (e.g. RUN) left after the options: a usage error when it is missing or
+ * followed by another; returns 0 and sets *out otherwise. */
+int vt_cli_one_operand(const char *cmd, const char *usage, int argc, char **argv,
+                       const char *name, const char **out);
 /* Print "vtube: error: <err->msg>" to stderr; returns VT_EXIT_FAIL. */
 int vt_cli_fail(const vt_err *err);
 /* Print "vtube: error: <message>"; returns VT_EXIT_FAIL. */

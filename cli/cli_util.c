@@ -1,5 +1,6 @@
 /* Value parsing, error reporting, output directories and progress for every subcommand. */
 #include <dirent.h>
+#include <getopt.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -20,6 +21,27 @@ int vt_cli_usage_error(const char *cmd, const char *usage, const char *fmt, ...)
     va_end(ap);
     fprintf(stderr, "\n\n%s", usage ? usage : "");
     return VT_EXIT_USAGE;
+}
+
+int vt_cli_bad_option(const char *cmd, const char *usage, int c, char **argv)
+{
+    const char *opt = argv[optind - 1];
+    if (c == ':')
+        return vt_cli_usage_error(cmd, usage, "option '%s' needs a value", opt);
+    if (optopt && !(opt[0] == '-' && opt[1] == '-'))
+        return vt_cli_usage_error(cmd, usage, "unknown option '-%c'", optopt);
+    return vt_cli_usage_error(cmd, usage, "unknown option '%s'", opt);
+}
+
+int vt_cli_one_operand(const char *cmd, const char *usage, int argc, char **argv,
+                       const char *name, const char **out)
+{
+    if (optind >= argc)
+        return vt_cli_usage_error(cmd, usage, "missing %s", name);
+    if (optind + 1 < argc)
+        return vt_cli_usage_error(cmd, usage, "unexpected argument '%s'", argv[optind + 1]);
+    *out = argv[optind];
+    return 0;
 }
 
 int vt_cli_fail(const vt_err *err)

@@ -30,8 +30,9 @@ int vt_cmd_export(int argc, char **argv)
     const char *xyz = NULL;
     int every = 1, rc;
     optind = 1;
+    opterr = 0;
     int c;
-    while ((c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
         switch (c) {
         case 'x':
             xyz = optarg;
@@ -44,19 +45,18 @@ int vt_cmd_export(int argc, char **argv)
             fputs(usage, stdout);
             return VT_EXIT_OK;
         default:
-            return vt_cli_usage_error(cmd, usage, "unknown or incomplete option");
+            return vt_cli_bad_option(cmd, usage, c, argv);
         }
     }
-    if (optind >= argc)
-        return vt_cli_usage_error(cmd, usage, "missing RUN");
-    if (optind + 1 < argc)
-        return vt_cli_usage_error(cmd, usage, "unexpected argument '%s'", argv[optind + 1]);
+    const char *run;
+    if ((rc = vt_cli_one_operand(cmd, usage, argc, argv, "RUN", &run)))
+        return rc;
     if (!xyz)
         return vt_cli_usage_error(cmd, usage, "missing --xyz FILE");
     vt_err err;
     vt_cli_err_init(&err);
     vt_sim_frames_reader *r = NULL;
-    if (vt_render_open_run(&r, argv[optind], &err) != VT_OK)
+    if (vt_render_open_run(&r, run, &err) != VT_OK)
         return vt_cli_fail(&err);
     size_t written = 0;
     vt_status st = vt_sim_export_xyz(r, xyz, (size_t)every, &written, &err);

@@ -33,8 +33,9 @@ int vt_cmd_imgdiff(int argc, char **argv)
     int tol = 0, rc;
     const char *diff_path = NULL;
     optind = 1;
+    opterr = 0;
     int c;
-    while ((c = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
         switch (c) {
         case 't':
             if ((rc = vt_cli_int(cmd, usage, "--tolerance", optarg, 0, 255, &tol)))
@@ -47,7 +48,7 @@ int vt_cmd_imgdiff(int argc, char **argv)
             fputs(usage, stdout);
             return VT_EXIT_OK;
         default:
-            return vt_cli_usage_error(cmd, usage, "unknown or incomplete option");
+            return vt_cli_bad_option(cmd, usage, c, argv);
         }
     }
     if (argc - optind != 2)

@@ -60,8 +60,9 @@ int vt_cmd_movie(int argc, char **argv)
     long nproc = sysconf(_SC_NPROCESSORS_ONLN);
     int jobs = nproc > 0 ? (int)nproc : 1;
     optind = 1;
+    opterr = 0;
     int c;
-    while ((c = getopt_long(argc, argv, "o:j:h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":o:j:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'o':
             out = optarg;
@@ -125,18 +126,16 @@ int vt_cmd_movie(int argc, char **argv)
             fputs(usage, stdout);
             return VT_EXIT_OK;
         default:
-            return vt_cli_usage_error(cmd, usage, "unknown or incomplete option");
+            return vt_cli_bad_option(cmd, usage, c, argv);
         }
     }
-    if (optind >= argc)
-        return vt_cli_usage_error(cmd, usage, "missing RUN");
-    if (optind + 1 < argc)
-        return vt_cli_usage_error(cmd, usage, "unexpected argument '%s'", argv[optind + 1]);
+    const char *run;
+    if ((rc = vt_cli_one_operand(cmd, usage, argc, argv, "RUN", &run)))
+        return rc;
     if (!out)
         return vt_cli_usage_error(cmd, usage, "missing -o FILE.mp4");
     if (ro.width < 320 || ro.height < 180)
         return vt_cli_usage_error(cmd, usage, "--size: at least 320x180");
-    const char *run = argv[optind];
 
     vt_err err;
     vt_cli_err_init(&err);

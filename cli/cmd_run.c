@@ -87,10 +87,8 @@ int vt_cmd_run(int argc, char **argv)
             print_help();
             return VT_EXIT_OK;
         case '?':
-            return vt_cli_usage_error("run", usage, "unknown option '%s'", argv[optind - 1]);
         case ':':
-            return vt_cli_usage_error("run", usage, "option '%s' needs a value",
-                                      argv[optind - 1]);
+            return vt_cli_bad_option("run", usage, c, argv);
         default: {
             int rc = vt_cli_run_option_apply("run", usage, c, optarg, &p, &seen);
             if (rc)

@@ -156,11 +156,8 @@ int vt_cmd_validate(int argc, char **argv)
         case 'h':
             fputs(usage, stdout);
             return VT_EXIT_OK;
-        case ':':
-            return vt_cli_usage_error("validate", usage, "option '%s' needs a value",
-                                      argv[optind - 1]);
         default:
-            return vt_cli_usage_error("validate", usage, "unknown option '%s'", argv[optind - 1]);
+            return vt_cli_bad_option("validate", usage, c, argv);
         }
     }
     if (optind < argc)
