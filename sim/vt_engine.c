@@ -74,9 +74,10 @@ void vt_sim_free(vt_sim *s)
     vt_sim_list_free(&s->nb);
     vt_sim_list_free(&s->nb_old);
     vt_sim_kernel_touch_free(&s->touch);
-    free(s->cell_head);
-    free(s->cell_next);
-    free(s->cell_xw);
+    free(s->cell_start);
+    free(s->cell_of);
+    free(s->cell_disk);
+    free(s->cell_xya);
     free(s->tmp_i);
     free(s->tmp_j);
     free(s);

@@ -78,9 +78,11 @@ struct vt_sim {
     int *tmp_i, *tmp_j;    /* candidate pairs while building */
     int tmp_cap;
     /* cell grid used to build the list */
-    int *cell_head, *cell_next;
+    int *cell_start;       /* [cells + 2] first sorted disk of each cell */
     int cell_cap;
-    double *cell_xw;       /* [n] x wrapped into [0, width) at the build */
+    int *cell_of;          /* [n] cell of each disk */
+    int *cell_disk;        /* [n + 4] disks sorted by cell */
+    double *cell_xya;      /* [3 (n + 4)] wrapped x, then y, then radius of the sorted disks */
     int nb_stale;          /* positions were set by hand: rebuild before the next forces */
     double disp_diag2;     /* squared diagonal of the box bounding all displacements since the
                               last build (updated by the drift) */
@@ -126,6 +128,12 @@ void vt_sim_kernel_avx2_ongoing(vt_sim *s, int m);
 int vt_sim_kernel_avx2_sum(vt_sim *s, int m);
 /* vt_engine.c: a touching entry that begins or ends through the scalar law. */
 int vt_sim_pair_edge(vt_sim *s, int i, int k, int *contacts, double o[6]);
+/* The candidate test of the neighbour build for the sorted disks v0 .. v1−1 against disk p at
+ * (xp, yp) with reach ap − a_v: the partners within reach appended to tj (p to ti), 4 lanes at a
+ * time; returns how many. */
+int vt_sim_kernel_avx2_candidates(const double *sx, const double *sy, const double *sa,
+                                  const int *cdisk, int v0, int v1, double xp, double yp,
+                                  double ap, double w, int p, int *ti, int *tj);
 /* The half-kicks and the drift of vt_sim_step, 4 disks at a time (see there). */
 int vt_sim_kernel_avx2_drift(vt_sim *s, double hdt, double dt, double box[4]);
 int vt_sim_kernel_avx2_kick(vt_sim *s, double hdt);

@@ -416,6 +416,36 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
     return contacts;
 }
 
+/* The scalar candidate test of vt_sim_neighbor_build, 4 candidates at a time. Which pairs at
+ * the skin's edge are listed changes no result, but the lanes mirror the scalar test anyway. */
+__attribute__((target("avx2"))) int vt_sim_kernel_avx2_candidates(
+    const double *sx, const double *sy, const double *sa, const int *cdisk, int v0, int v1,
+    double xp_, double yp_, double ap_, double w_, int p, int *ti, int *tj)
+{
+    const __m256d xp = _mm256_set1_pd(xp_), yp = _mm256_set1_pd(yp_), ap = _mm256_set1_pd(ap_);
+    const __m256d w = _mm256_set1_pd(w_), sign = _mm256_set1_pd(-0.0);
+    const __m128i vp = _mm_set1_epi32(p);
+    int cnt = 0;
+    for (int v = v0; v < v1; v += 4) {
+        /* dx = |xp − x_v|, then min(dx, w − dx); dy = yp − y_v */
+        __m256d dx = _mm256_andnot_pd(sign, _mm256_sub_pd(xp, _mm256_loadu_pd(sx + v)));
+        const __m256d wdx = _mm256_sub_pd(w, dx);
+        dx = _mm256_blendv_pd(wdx, dx, _mm256_cmp_pd(dx, wdx, _CMP_LT_OQ));
+        const __m256d dy = _mm256_sub_pd(yp, _mm256_loadu_pd(sy + v));
+        const __m256d reach = _mm256_add_pd(ap, _mm256_loadu_pd(sa + v));
+        const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+        int mask = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_LT_OQ));
+        if (v1 - v < 4)
+            mask &= (1 << (v1 - v)) - 1;
+        const __m128i sh = _mm_loadu_si128((const __m128i *)pack_lut[mask]);
+        const __m128i vq = _mm_loadu_si128((const __m128i *)(cdisk + v));
+        _mm_storeu_si128((__m128i *)(tj + cnt), _mm_shuffle_epi8(vq, sh));
+        _mm_storeu_si128((__m128i *)(ti + cnt), vp);
+        cnt += __builtin_popcount((unsigned)mask);
+    }
+    return cnt;
+}
+
 /* The first half-kick and the drift of vt_sim_step for the disks 0 .. 4⌊n/4⌋−1, 4 at a time,
  * each lane the scalar expressions of the tail loop there. Returns where the tail starts; the
  * displacement box of those disks in box (lo x, hi x, lo y, hi y). */
@@ -539,6 +569,15 @@ int vt_sim_kernel_avx2_sum(vt_sim *s, int m)
 {
     (void)s;
     (void)m;
+    return 0;
+}
+
+int vt_sim_kernel_avx2_candidates(const double *sx, const double *sy, const double *sa,
+                                  const int *cdisk, int v0, int v1, double xp, double yp,
+                                  double ap, double w, int p, int *ti, int *tj)
+{
+    (void)sx, (void)sy, (void)sa, (void)cdisk, (void)v0, (void)v1, (void)xp, (void)yp;
+    (void)ap, (void)w, (void)p, (void)ti, (void)tj;
     return 0;
 }
 

@@ -143,75 +143,96 @@ vt_status vt_sim_neighbor_build(vt_sim *s, vt_err *err)
         ncy = (long)floor((ymax - ymin) / ch) + 1;
     }
     int ncell = (int)(ncx * ncy);
-    if (grow_int(&s->cell_head, ncell, &s->cell_cap))
+    /* The disks sorted by cell (counting sort, stable in the disk index) into contiguous arrays,
+     * so that a cell's candidates are an index range (tested 4 at a time with AVX2). */
+    const int pad = VT_SIM_LIST_PAD;
+    if (grow_int(&s->cell_start, ncell + 2, &s->cell_cap))
         return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid (%d cells)", ncell);
-    if (!s->cell_next && !(s->cell_next = malloc((size_t)n * sizeof *s->cell_next)))
+    if (!s->cell_of && !(s->cell_of = malloc((size_t)n * sizeof *s->cell_of)))
         return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid");
-    if (!s->cell_xw && !(s->cell_xw = malloc((size_t)n * sizeof *s->cell_xw)))
+    if (!s->cell_disk && !(s->cell_disk = calloc((size_t)(n + pad), sizeof *s->cell_disk)))
         return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid");
-    double *restrict xw = s->cell_xw;
-    int *restrict head = s->cell_head, *restrict next = s->cell_next;
-    for (int c = 0; c < ncell; c++)
-        head[c] = -1;
+    if (!s->cell_xya && !(s->cell_xya = calloc((size_t)(n + pad) * 3, sizeof *s->cell_xya)))
+        return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid");
+    int *restrict cstart = s->cell_start, *restrict cof = s->cell_of, *restrict cdisk = s->cell_disk;
+    /* x (wrapped), y and radius of the sorted disks, as three arrays of n + pad */
+    double *restrict sx = s->cell_xya, *restrict sy = sx + n + pad, *restrict sa = sy + n + pad;
+    memset(cstart, 0, (size_t)(ncell + 2) * sizeof *cstart);
     const double inv_cw = 1.0 / cw, inv_ch = 1.0 / ch, inv_w = 1.0 / w;
-    for (int i = n - 1; i >= 0; i--) {
-        xw[i] = wrap(x[i], w, inv_w);
-        int cx = (int)(xw[i] * inv_cw);
+    for (int i = 0; i < n; i++) {
+        int cx = (int)(wrap(x[i], w, inv_w) * inv_cw);
         if (cx >= ncx)
             cx = ncx - 1;
         int cy = (int)((y[i] - ymin) * inv_ch);
         if (cy >= ncy)
             cy = (int)ncy - 1;
-        int c = cy * ncx + cx;
-        next[i] = head[c];
-        head[c] = i;
+        cof[i] = cy * ncx + cx;
+        cstart[cof[i] + 2]++;
     }
+    for (int c = 0; c < ncell; c++)
+        cstart[c + 2] += cstart[c + 1];
+    for (int i = 0; i < n; i++) { /* cstart[c + 1] is the fill cursor of cell c */
+        int u = cstart[cof[i] + 1]++;
+        cdisk[u] = i;
+        sx[u] = wrap(x[i], w, inv_w);
+        sy[u] = y[i];
+        sa[u] = a[i];
+    }
+    /* Now cell c holds the sorted disks cstart[c] .. cstart[c + 1] − 1. */
     /* Half stencil: own cell, then right, and the three cells of the next row. */
     static const int stencil3[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
     static const int stencil1[1][2] = {{0, 1}};
     const int (*st)[2] = ncx >= 3 ? stencil3 : stencil1;
     int nst = ncx >= 3 ? 4 : 1;
-    /* Candidates are tested inline; the squared reach is below (2 a_max + skin)², so a candidate
-     * farther than rc in y or x is rejected before the radii are read. */
     const double skin = s->skin;
     int count = 0;
     long tested = 0;
     for (int cy = 0; cy < ncy; cy++)
         for (int cx = 0; cx < ncx; cx++) {
             int c = cy * ncx + cx;
-            for (int p = head[c]; p >= 0; p = next[p]) {
-                /* Room for p against every disk, so the test below needs no branch. */
-                if (count + n > s->tmp_cap) {
+            for (int u = cstart[c]; u < cstart[c + 1]; u++) {
+                /* Room for u against every disk (and 4 lanes), so the tests need no branch. */
+                if (count + n + pad > s->tmp_cap) {
                     int cap_i = s->tmp_cap, cap_j = s->tmp_cap;
-                    if (grow_int(&s->tmp_i, count + n, &cap_i) ||
-                        grow_int(&s->tmp_j, count + n, &cap_j))
+                    if (grow_int(&s->tmp_i, count + n + pad, &cap_i) ||
+                        grow_int(&s->tmp_j, count + n + pad, &cap_j))
                         goto oom;
                     s->tmp_cap = cap_i < cap_j ? cap_i : cap_j;
                 }
                 int *restrict ti = s->tmp_i, *restrict tj = s->tmp_j;
-                const double xp = xw[p], yp = y[p], ap = a[p] + skin;
+                const int p = cdisk[u];
+                const double xp = sx[u], yp = sy[u], ap = sa[u] + skin;
                 /* k = −1: the rest of p's own cell; then the stencil cells. */
                 for (int k = -1; k < nst; k++) {
-                    int q;
-                    if (k < 0)
-                        q = next[p];
-                    else {
+                    int v0, v1;
+                    if (k < 0) {
+                        v0 = u + 1;
+                        v1 = cstart[c + 1];
+                    } else {
                         int nx = cx + st[k][0], ny = cy + st[k][1];
                         if (ny >= ncy)
                             continue;
                         nx = (nx + ncx) % ncx;
-                        q = head[ny * ncx + nx];
+                        v0 = cstart[ny * ncx + nx];
+                        v1 = cstart[ny * ncx + nx + 1];
+                    }
+                    if (v1 <= v0)
+                        continue;
+                    tested += v1 - v0;
+                    if (s->use_avx2) {
+                        count += vt_sim_kernel_avx2_candidates(sx, sy, sa, cdisk, v0, v1, xp, yp,
+                                                               ap, w, p, ti + count, tj + count);
+                        continue;
                     }
                     /* Branch-free: every candidate is written, and kept by advancing count
                      * (half of them are rejected, in no predictable pattern). */
-                    for (; q >= 0; q = next[q]) {
-                        tested++;
+                    for (int v = v0; v < v1; v++) {
                         /* Both x in [0, w): the nearest image is |dx| or w − |dx|. */
-                        double dx = fabs(xp - xw[q]), dy = yp - y[q];
+                        double dx = fabs(xp - sx[v]), dy = yp - sy[v];
                         dx = dx < w - dx ? dx : w - dx;
-                        double reach = ap + a[q];
+                        double reach = ap + sa[v];
                         ti[count] = p;
-                        tj[count] = q;
+                        tj[count] = cdisk[v];
                         count += dx * dx + dy * dy < reach * reach;
                     }
                 }
