@@ -71,6 +71,7 @@ struct vt_sim {
     vt_sim_touch touch;    /* scratch of the AVX2 force kernel */
     double *rec;           /* [8 n] per disk x, y, px, py, vx, vy, w, a: what the AVX2 kernel
                               reads of a disk, in one cache line (packed each step) */
+    int rec_packed;        /* disks 0 .. rec_packed−1 already packed by this step's drift */
     double *acc;           /* [8 n] per disk fx, fy, tq, 0, gx, gy, gt, 0: the AVX2 kernel's
                               force totals while it sums (copied to fx .. gt at the end) */
     int use_avx2;          /* 1: forces through the AVX2 kernel (CPU checked at creation); the

@@ -102,7 +102,9 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_pack(vt_sim *s)
     const int n = s->n;
     double *rec = s->rec;
     const double *cols[8] = {s->x, s->y, s->px, s->py, s->vx, s->vy, s->w, s->a};
-    int i = 0;
+    /* The drift of this step packed the first disks already. */
+    int i = s->rec_packed;
+    s->rec_packed = 0;
     for (; i + 4 <= n; i += 4)
         for (int h = 0; h < 8; h += 4) {
             __m256d r0 = _mm256_loadu_pd(cols[h] + i), r1 = _mm256_loadu_pd(cols[h + 1] + i);
@@ -480,6 +482,22 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_drift(vt_sim *s, double h
         _mm256_storeu_pd(s->y + i, y);
         _mm256_storeu_pd(s->th + i,
                          _mm256_add_pd(_mm256_loadu_pd(s->th + i), _mm256_mul_pd(dt, om)));
+        /* The kernel's records of these disks, while their values are in registers. */
+        {
+            __m256d r0 = x, r1 = y, r2 = _mm256_add_pd(vx, kx), r3 = _mm256_add_pd(vy, ky);
+            __m256d h0 = vx, h1 = vy, h2 = om, h3 = _mm256_loadu_pd(s->a + i);
+            transpose4(&r0, &r1, &r2, &r3);
+            transpose4(&h0, &h1, &h2, &h3);
+            double *rec = s->rec + 8 * i;
+            _mm256_storeu_pd(rec, r0);
+            _mm256_storeu_pd(rec + 4, h0);
+            _mm256_storeu_pd(rec + 8, r1);
+            _mm256_storeu_pd(rec + 12, h1);
+            _mm256_storeu_pd(rec + 16, r2);
+            _mm256_storeu_pd(rec + 20, h2);
+            _mm256_storeu_pd(rec + 24, r3);
+            _mm256_storeu_pd(rec + 28, h3);
+        }
         const __m256d dx = _mm256_sub_pd(x, _mm256_loadu_pd(s->xb + i));
         const __m256d dy = _mm256_sub_pd(y, _mm256_loadu_pd(s->yb + i));
         /* lo = dx < lo ? dx : lo, and so on */
@@ -488,6 +506,7 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_drift(vt_sim *s, double h
         lo_y = _mm256_blendv_pd(lo_y, dy, _mm256_cmp_pd(dy, lo_y, _CMP_LT_OQ));
         hi_y = _mm256_blendv_pd(hi_y, dy, _mm256_cmp_pd(dy, hi_y, _CMP_GT_OQ));
     }
+    s->rec_packed = i;
     double l[4][4];
     _mm256_storeu_pd(l[0], lo_x);
     _mm256_storeu_pd(l[1], hi_x);
