@@ -172,7 +172,7 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->box_h = p->box_height;
     s->shear_truncate = p->shear == VT_SIM_SHEAR_TRUNCATE;
     s->walls_on = 1;
-    s->use_avx2 = vt_sim_kernel_avx2_supported();
+    s->use_avx2 = !p->scalar_kernel && vt_sim_kernel_avx2_supported();
     /* The drive starts a quarter cycle before t = 0, at the plate's lowest point where its
      * velocity is zero, so the resting pile is not kicked by a jump of the plate velocity. */
     long sps;

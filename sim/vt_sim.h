@@ -42,6 +42,8 @@ typedef struct vt_sim_params {
     double box_height;      /* top plate above the bottom plate, cm (1e4) */
     double settle_time_max; /* longest settling before the drive starts, s (5) */
     double settle_speed;    /* settling ends when every disk is slower than this, cm/s (1) */
+    int scalar_kernel;      /* 1: never use the AVX2 force kernel (0: use it when the CPU has
+                               AVX2); both give the same bytes, a test compares them */
 } vt_sim_params;
 
 void vt_sim_params_default(vt_sim_params *p);

@@ -157,6 +157,40 @@ static void determinism(void)
     vt_sim_free(b);
 }
 
+/* The AVX2 kernel does per contact the operations of the scalar code in the same order, so both
+ * must give the same bytes (skipped where the CPU has no AVX2: both runs are then scalar). */
+static void kernels_agree(vt_sim_shear shear)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.H = 12;
+    p.shear = shear;
+    vt_sim *a, *b;
+    vt_err err = {0};
+    CHECK(vt_sim_create(&a, &p, &err) == VT_OK, "%s", err.msg);
+    p.scalar_kernel = 1;
+    CHECK(vt_sim_create(&b, &p, &err) == VT_OK, "%s", err.msg);
+    printf("  kernels: %s against scalar\n", a->use_avx2 ? "AVX2" : "scalar (no AVX2 here)");
+    CHECK(!b->use_avx2, "scalar_kernel was ignored");
+    double ts;
+    int settled;
+    vt_sim_settle(a, &ts, &settled, &err);
+    vt_sim_settle(b, &ts, &settled, &err);
+    vt_sim_set_drive(a, 1);
+    vt_sim_set_drive(b, 1);
+    for (int k = 0; k < 20000; k++) {
+        CHECK(vt_sim_step(a, &err) == VT_OK, "%s", err.msg);
+        CHECK(vt_sim_step(b, &err) == VT_OK, "%s", err.msg);
+    }
+    size_t bytes = (size_t)a->n * sizeof(double);
+    CHECK(!memcmp(a->x, b->x, bytes) && !memcmp(a->y, b->y, bytes) &&
+              !memcmp(a->vx, b->vx, bytes) && !memcmp(a->vy, b->vy, bytes) &&
+              !memcmp(a->w, b->w, bytes) && !memcmp(a->th, b->th, bytes),
+          "AVX2 and scalar kernels disagree after 20000 steps");
+    vt_sim_free(a);
+    vt_sim_free(b);
+}
+
 /* Pairs examined per disk per list build, in a box of the given width. */
 static double candidates_per_disk(double width)
 {
@@ -188,6 +222,8 @@ int main(void)
     energy_settle(VT_SIM_SHEAR_LITERAL, 0.0, "literal, mu 0");
     single_disk();
     determinism();
+    kernels_agree(VT_SIM_SHEAR_LITERAL);
+    kernels_agree(VT_SIM_SHEAR_TRUNCATE);
     /* An all-pairs search would examine N/2 pairs per disk: 150 at width 20, 30 at width 4. */
     double c4 = candidates_per_disk(4.0), c20 = candidates_per_disk(20.0);
     CHECK(c20 < 1.5 * c4 && c20 < 20, "neighbour search is not O(N): %g vs %g", c20, c4);
