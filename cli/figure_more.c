@@ -408,7 +408,8 @@ static int spacetime(fig_ctx *ctx, const char *name)
         st = vt_err_set(ctx->err, VT_EFORMAT, "%s: only %d frames in the first %g cycles", path,
                         nx, cycles);
     const double dy = 0.02;
-    double y0 = floor(ylo * 10) / 10, y1 = ceil((yhi + 0.05) * 10) / 10;
+    /* Head room above the highest flight for the label. */
+    double y0 = floor(ylo * 10) / 10, y1 = ceil((yhi + 0.14 * (yhi - ylo) + 0.05) * 10) / 10;
     int ny = (int)ceil((y1 - y0) / dy);
     double *img = NULL, *px = NULL, *py = NULL;
     if (st == VT_OK) {
