@@ -104,7 +104,7 @@ static int file_exists(const char *path)
 }
 
 /* One grid point: into a temporary directory, analysed there, renamed when complete. */
-static int run_job(sweep_state *s, sweep_job *job)
+static int run_job(sweep_state *s, sweep_job *job, vt_an_ctx *an)
 {
     char final[4352], tmp[4352], aj[4400];
     snprintf(final, sizeof final, "%s/%s", s->runs_dir, job->id);
@@ -123,7 +123,9 @@ static int run_job(sweep_state *s, sweep_job *job)
     if (st == VT_OK) {
         vt_an_options o;
         vt_an_options_default(&o);
-        st = vt_an_analyze_dir(tmp, &o, NULL, &err);
+        /* A context per worker keeps the FFTW plan between runs of the same length. */
+        st = an ? vt_an_ctx_analyze_dir(an, tmp, &o, NULL, &err)
+                : vt_an_analyze_dir(tmp, &o, NULL, &err);
     }
     /* Another sweep on the same directory may have completed this run meanwhile: keep its. */
     if (st == VT_OK && file_exists(aj)) {
@@ -151,16 +153,20 @@ static int run_job(sweep_state *s, sweep_job *job)
 static void *worker(void *arg)
 {
     sweep_state *s = arg;
+    vt_an_ctx *an = NULL;
+    if (vt_an_ctx_create(&an, NULL) != VT_OK)
+        an = NULL; /* fall back to a plan per run */
     for (;;) {
         pthread_mutex_lock(&s->lock);
         if (s->next >= s->n_jobs || cancel_flag) {
             pthread_mutex_unlock(&s->lock);
+            vt_an_ctx_free(an);
             return NULL;
         }
         sweep_job *job = &s->jobs[s->next++];
         job->state = 1;
         pthread_mutex_unlock(&s->lock);
-        int state = run_job(s, job);
+        int state = run_job(s, job, an);
         pthread_mutex_lock(&s->lock);
         job->state = state;
         s->finished++;
