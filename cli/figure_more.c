@@ -230,7 +230,9 @@ static int single(fig_ctx *ctx, const char *name)
     vt_status st = vt_render_plot_xaxis(p, 0, 1, 0, "phase <i>ft</i> mod 1", ctx->err);
     for (int g = 0; g < 2 && st == VT_OK; g++) {
         vt_render_plot_panel *pa = vt_render_plot_panel_at(p, g);
-        fig_need need = {gammas[g], 10, "", NULL, 0, 1, "--samples-per-cycle 1000", 0};
+        /* Monodisperse, so the disk has the mean radius 0.1 the analytic references use. */
+        fig_need need = {gammas[g], 10, "sd0", NULL, 0, 1,
+                         "--samples-per-cycle 1000 --radius-sd 0", 0};
         fig_point pt;
         int n;
         if (fig_select(ctx, &need, &pt, &n)) {

@@ -30,8 +30,8 @@ step sweep -o "$SWEEP" -q --H 1:30 --freq 20 --seeds "$SEEDS"
 step sweep -o "$SWEEP" -q --H 12 --freq 100 --seeds "$SEEDS"
 # e = 0.8 against the paper's e.
 step sweep -o "$SWEEP" -q --H 1:30 --restitution 0.8 --seeds "$SEEDS"
-# The single particle, finely sampled (one seed: one disk has nothing random but its radius).
-step sweep -o "$SWEEP" -q --particles 1 --gamma 2,3 --samples-per-cycle 1000
+# The single particle of radius 0.1 (--radius-sd 0), finely sampled.
+step sweep -o "$SWEEP" -q --particles 1 --gamma 2,3 --samples-per-cycle 1000 --radius-sd 0
 # Frames for the space-time diagram.
 step sweep -o "$SWEEP" -q --H 12 --frames-per-cycle 50 --cycles 20
 echo "reproduce-figures: vtube figure all --sweep $SWEEP -o $OUT --format $FORMATS"

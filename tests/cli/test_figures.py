@@ -266,7 +266,7 @@ def case_single(tmp):
     for gamma in (2.0, 3.0):
         A = gamma * g0 / (2 * math.pi * f) ** 2
         p0, fl = rigid(gamma)
-        d = os.path.join(sw, "runs", "N1_G%g_f10_s1_spc1000" % gamma)
+        d = os.path.join(sw, "runs", "N1_G%g_f10_s1_spc1000_sd0" % gamma)
         os.makedirs(d)
         write(os.path.join(d, "run.json"), json.dumps({
             "H": 1, "N": 1, "gamma": gamma, "freq": f, "seed": 1, "cycles": cycles,
