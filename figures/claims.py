@@ -104,7 +104,8 @@ def report_gamma(rows, gamma, phys="", freq=10.0):
 def single(sweep, rows):
     print("## single particle")
     for g in (2.0, 3.0):
-        rs = [r for r in rows if r["id"].startswith("N1_") and r["gamma"] == g]
+        rs = [r for r in rows if r["id"].startswith("N1_") and r["gamma"] == g and
+              physics(r["variant"]) == "sd0"]  # radius 0.1, as vtube figure single uses
         if not rs:
             continue
         d = os.path.join(sweep, "runs", max(rs, key=lambda r: r["cycles"])["id"])
