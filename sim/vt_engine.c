@@ -573,9 +573,9 @@ static vt_status initial_forces(vt_sim *s, vt_err *err)
 }
 
 /* The plates are solid half-spaces that push back a disk at any depth, so a disk has only left
- * the box when it is absurdly deep: its centre more than a diameter beyond a plate surface
- * (overlap > 3 a). Tall piles do push small disks below the surface (overlap up to ~2 a at
- * Γ = 2–3, ~2.8 a at Γ = 5); run.json reports the deepest overlap. */
+ * the box when it is absurdly deep: its centre more than two diameters beyond a plate surface
+ * (overlap > 5 a). Tall piles do push small disks below the surface (overlap up to ~2 a at
+ * Γ = 2–3, ~3 a at Γ = 5, H ≤ 30); run.json reports the deepest overlap. */
 static vt_status escape_error(const vt_sim *s, int i, double ylo, vt_err *err)
 {
     if (!isfinite(s->y[i]) || !isfinite(s->x[i]))
@@ -583,7 +583,7 @@ static vt_status escape_error(const vt_sim *s, int i, double ylo, vt_err *err)
                           s->t);
     return vt_err_set(err, VT_EPHYSICS,
                       "disk %d (radius %.4g) left the box at t = %.6f s: its centre is at y = "
-                      "%.6g cm, more than a diameter beyond the plate at %.6g cm",
+                      "%.6g cm, more than two diameters beyond the plate at %.6g cm",
                       i, s->a[i], s->t, s->y[i], ylo);
 }
 
@@ -687,7 +687,7 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     int escaped = -1;
     for (i = 0; i < n; i++) {
         /* Written so that a NaN fails it too. */
-        double yi = y[i], d = 2 * a[i];
+        double yi = y[i], d = 4 * a[i];
         if (!(yi + d >= ylo && yi - d <= yhi)) {
             escaped = i;
             break;

@@ -108,6 +108,13 @@ try:
     r = run(["run", "-o", os.path.join(good, "series.csv", "x"), "--H", "2", "--cycles", "1"])
     check(r.returncode == 1 and r.stderr.startswith("vtube: error:"), "uncreatable output")
 
+    # a plate far too soft for the pile: a disk leaves the box, the run names it and fails
+    soft = os.path.join(tmp, "soft")
+    r = run(["run", "-o", soft, "--H", "12", "--kn", "300", "--ks", "300", "--cycles", "2"])
+    check(r.returncode == 1 and "left the box" in r.stderr and "disk " in r.stderr,
+          f"escape not reported: {r.returncode} {r.stderr!r}")
+    check(not os.path.exists(os.path.join(soft, "run.json")), "a failed run left run.json")
+
     # one disk of the mean radius
     one = os.path.join(tmp, "one")
     r = run(["run", "-o", one, "--particles", "1", "--radius-sd", "0", "--cycles", "5"])
