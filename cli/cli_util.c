@@ -183,7 +183,8 @@ void vt_cli_progress_update(vt_cli_progress *p, const char *label, double done, 
         return;
     p->t_last = now;
     double el = now - p->t_start;
-    double rate = el > 0 ? done / el : 0;
+    /* A rate from the first fraction of a second is noise: show it after half a second. */
+    double rate = el > 0.5 ? done / el : 0;
     double left = rate > 0 ? (total - done) / rate : 0;
     int pct = total > 0 ? (int)(100.0 * done / total) : 0;
     int width = 24, fill = total > 0 ? (int)(width * done / total) : 0;
@@ -191,8 +192,12 @@ void vt_cli_progress_update(vt_cli_progress *p, const char *label, double done, 
     for (int i = 0; i < width; i++)
         bar[i] = i < fill ? '#' : '.';
     bar[width] = '\0';
-    fprintf(stderr, "\r%-10s [%s] %3d%%  %.0f/%.0f %s  %.1f %s/s  left %d:%02d ", label, bar, pct,
-            done, total, p->unit, rate, p->unit, (int)left / 60, (int)left % 60);
+    if (rate > 0)
+        fprintf(stderr, "\r%-10s [%s] %3d%%  %.0f/%.0f %s  %.1f %s/s  left %d:%02d ", label, bar,
+                pct, done, total, p->unit, rate, p->unit, (int)left / 60, (int)left % 60);
+    else
+        fprintf(stderr, "\r%-10s [%s] %3d%%  %.0f/%.0f %s%28s", label, bar, pct, done, total,
+                p->unit, "");
     fflush(stderr);
 }
 

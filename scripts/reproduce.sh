@@ -20,12 +20,18 @@ echo "reproduce: the default pile, H = 12, Gamma = 2, f = 10 Hz, 20 + 200 cycles
 "$vtube" analyze "$OUT/H12"
 "$vtube" movie "$OUT/H12" -o "$OUT/H12.mp4" --cycles 20:40
 
-SEEDS=${SEEDS:-3} BUILD_DIR=$BUILD_DIR SWEEP=${SWEEP:-$OUT/sweep} OUT=figures scripts/reproduce-figures.sh
+# reproduce-figures.sh draws every figure it can and exits 1 if a run failed: report, go on.
+status=0
+SEEDS=${SEEDS:-3} BUILD_DIR=$BUILD_DIR SWEEP=${SWEEP:-$OUT/sweep} OUT=figures \
+  scripts/reproduce-figures.sh || status=1
 
 cat <<TXT
 reproduce: done in $(( $(date +%s) - t0 )) s
   run        $OUT/H12/ (run.json, series.csv, frames.vtf, analysis.json, spectrum.csv, tau.csv, dtau.csv)
   movie      $OUT/H12.mp4 (cycles 20-40 of the measured window)
   sweeps     ${SWEEP:-$OUT/sweep}/ (runs/, summary.csv, summary_points.csv)
-  figures    figures/*.pdf, *.svg, *.png; figures/README.md compares them with the paper
+  figures    figures/*.pdf, *.png (FORMATS=pdf,png,svg adds SVG); figures/README.md compares them
+             with the paper
 TXT
+[ $status -eq 0 ] || echo "reproduce: some runs failed; the figures above name what is missing" >&2
+exit $status
