@@ -15,8 +15,8 @@ mkdir -p "$OUT"
 echo "reproduce: vtube validate"
 "$vtube" validate | tail -n 1
 
-echo "reproduce: the default pile, H = 12, Gamma = 2, f = 10 Hz, 20 + 200 cycles, 24 frames per cycle"
-"$vtube" run -o "$OUT/H12" --H 12 --frames-per-cycle 24 --force
+echo "reproduce: the default pile, H = 12, Gamma = 2, f = 10 Hz, 20 + 200 cycles, 30 frames per cycle"
+"$vtube" run -o "$OUT/H12" --H 12 --frames-per-cycle 30 --force
 "$vtube" analyze "$OUT/H12"
 "$vtube" movie "$OUT/H12" -o "$OUT/H12.mp4" --cycles 20:40
 
@@ -28,7 +28,7 @@ SEEDS=${SEEDS:-3} BUILD_DIR=$BUILD_DIR SWEEP=${SWEEP:-$OUT/sweep} OUT=figures \
 cat <<TXT
 reproduce: done in $(( $(date +%s) - t0 )) s
   run        $OUT/H12/ (run.json, series.csv, frames.vtf, analysis.json, spectrum.csv, tau.csv, dtau.csv)
-  movie      $OUT/H12.mp4 (cycles 20-40 of the measured window)
+  movie      $OUT/H12.mp4 (the first 20 measured cycles, one cycle per second)
   sweeps     ${SWEEP:-$OUT/sweep}/ (runs/, summary.csv, summary_points.csv)
   figures    figures/*.pdf, *.png (FORMATS=pdf,png,svg adds SVG); figures/README.md compares them
              with the paper
