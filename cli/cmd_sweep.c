@@ -183,30 +183,6 @@ static int cmp_cost(const void *a, const void *b)
     return strcmp(x->id, y->id);
 }
 
-static int summarize(const char *dir, int quiet, size_t *rows)
-{
-    vt_err err;
-    vt_cli_err_init(&err);
-    vt_an_summary *sum;
-    size_t incomplete = 0;
-    if (vt_an_summary_collect(dir, &sum, &incomplete, &err) != VT_OK)
-        return vt_cli_fail(&err);
-    vt_status st = vt_an_summary_write(sum, dir, &err);
-    size_t n = sum->n;
-    vt_an_summary_point *pts = NULL;
-    size_t np = 0;
-    if (st == VT_OK)
-        st = vt_an_summary_points(sum, &pts, &np, &err);
-    free(pts);
-    vt_an_summary_free(sum);
-    if (st != VT_OK)
-        return vt_cli_fail(&err);
-    if (!quiet)
-        printf("wrote %s/summary.csv (%zu runs) and %s/summary_points.csv (%zu grid points)%s\n",
-               dir, n, dir, np, incomplete ? "; some run directories are incomplete" : "");
-    *rows = n;
-    return 0;
-}
 
 int vt_cmd_sweep(int argc, char **argv)
 {
@@ -324,7 +300,7 @@ int vt_cmd_sweep(int argc, char **argv)
         return vt_cli_usage_error("sweep", usage, "-o SWEEP is required");
     if (summary_only) {
         size_t rows;
-        int rc = summarize(out, quiet, &rows);
+        int rc = vt_sweep_write_summaries(out, quiet, &rows);
         return rc ? rc : VT_EXIT_OK;
     }
 
@@ -468,7 +444,7 @@ int vt_cmd_sweep(int argc, char **argv)
         }
     }
     size_t rows = 0;
-    int rc = summarize(out, quiet, &rows);
+    int rc = vt_sweep_write_summaries(out, quiet, &rows);
     if (!quiet)
         printf("vtube sweep: %zu runs in %s: %zu new, %zu kept, %zu %s; %.1f s on %d "
                "thread%s\n",

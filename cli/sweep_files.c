@@ -13,6 +13,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cli.h"
+#include "vt_an_summary.h"
+
 static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
 {
     (void)st;
@@ -75,4 +78,30 @@ int vt_sweep_clear_stale(const char *runs_dir)
     }
     closedir(d);
     return removed;
+}
+
+int vt_sweep_write_summaries(const char *dir, int quiet, size_t *rows)
+{
+    vt_err err;
+    vt_cli_err_init(&err);
+    vt_an_summary *sum;
+    size_t incomplete = 0;
+    if (vt_an_summary_collect(dir, &sum, &incomplete, &err) != VT_OK)
+        return vt_cli_fail(&err);
+    vt_status st = vt_an_summary_write(sum, dir, &err);
+    size_t n = sum->n;
+    vt_an_summary_point *pts = NULL;
+    size_t np = 0;
+    if (st == VT_OK)
+        st = vt_an_summary_points(sum, &pts, &np, &err);
+    free(pts);
+    vt_an_summary_free(sum);
+    if (st != VT_OK)
+        return vt_cli_fail(&err);
+    if (!quiet)
+        printf("wrote %s/summary.csv (%zu runs) and %s/summary_points.csv (%zu grid points)%s\n",
+               dir, n, dir, np, incomplete ? "; some run directories are incomplete" : "");
+    if (rows)
+        *rows = n;
+    return 0;
 }

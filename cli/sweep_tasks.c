@@ -544,29 +544,6 @@ int vt_sweep_task_run(const char *sweep_dir, const char *tasks_path, int index, 
 
 /* ---- --collect ----------------------------------------------------------------------------- */
 
-static int write_summaries(const char *dir, int quiet)
-{
-    vt_err err;
-    vt_cli_err_init(&err);
-    vt_an_summary *sum;
-    size_t incomplete = 0;
-    if (vt_an_summary_collect(dir, &sum, &incomplete, &err) != VT_OK)
-        return vt_cli_fail(&err);
-    vt_status st = vt_an_summary_write(sum, dir, &err);
-    size_t n = sum->n;
-    vt_an_summary_point *pts = NULL;
-    size_t np = 0;
-    if (st == VT_OK)
-        st = vt_an_summary_points(sum, &pts, &np, &err);
-    free(pts);
-    vt_an_summary_free(sum);
-    if (st != VT_OK)
-        return vt_cli_fail(&err);
-    if (!quiet)
-        printf("wrote %s/summary.csv (%zu runs) and %s/summary_points.csv (%zu grid points)\n",
-               dir, n, dir, np);
-    return 0;
-}
 
 /* Add index to a compact list "1-3,7" (in Slurm's --array syntax); flush ends the last range. */
 static void add_range(strbuf *b, int *start, int *prev, int index, int flush)
@@ -609,7 +586,7 @@ int vt_sweep_collect(const char *sweep_dir, const char *tasks_path, int quiet)
         return vt_cli_failf("no sweep directory %s", sweep_dir);
     if (task_list_read(tpath, &t))
         return VT_EXIT_FAIL;
-    int rc = write_summaries(sweep_dir, quiet);
+    int rc = vt_sweep_write_summaries(sweep_dir, quiet, NULL);
     size_t complete = 0, n_failed = 0, n_missing = 0;
     strbuf redo = {0};
     int start = 0, prev = 0;
