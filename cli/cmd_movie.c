@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "picture_options.h"
 #include "vt_render.h"
 
 static const char usage[] =
@@ -50,15 +51,14 @@ int vt_cmd_movie(int argc, char **argv)
         {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
     static const char *presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
                                     "medium",    "slow",      "slower",   "veryslow"};
-    vt_render_opts ro;
-    vt_render_opts_default(&ro);
+    vt_cli_picture pic;
+    vt_cli_picture_default(&pic);
+    vt_render_opts *const ro = &pic.ro;
     vt_render_movie_opts mo;
     vt_render_movie_opts_default(&mo);
     const char *out = NULL;
-    double ca = -INFINITY, cb = INFINITY, slowmo = 0;
+    double slowmo = 0;
     int rc;
-    long nproc = sysconf(_SC_NPROCESSORS_ONLN);
-    int jobs = nproc > 0 ? (int)nproc : 1;
     optind = 1;
     opterr = 0;
     int c;
@@ -68,11 +68,9 @@ int vt_cmd_movie(int argc, char **argv)
             out = optarg;
             break;
         case 's':
-            if (vt_render_parse_size(optarg, &ro.width, &ro.height))
-                return vt_cli_usage_error(cmd, usage,
-                                          "--size: '%s' is not WIDTHxHEIGHT (16..8192 each)",
-                                          optarg);
-            if (ro.width % 2 || ro.height % 2)
+            if ((rc = vt_cli_picture_option(cmd, usage, c, optarg, &pic)))
+                return rc;
+            if (ro->width % 2 || ro->height % 2)
                 return vt_cli_usage_error(cmd, usage,
                                           "--size: %s is odd: H.264 in yuv420p needs an even "
                                           "width and height",
@@ -85,11 +83,6 @@ int vt_cmd_movie(int argc, char **argv)
         case 'S':
             if ((rc = vt_cli_double(cmd, usage, "--slowmo", optarg, 1e-3, 1e6, &slowmo)))
                 return rc;
-            break;
-        case 'c':
-            if (vt_render_parse_cycles(optarg, &ca, &cb))
-                return vt_cli_usage_error(cmd, usage, "--cycles: '%s' is not a:b with a < b",
-                                          optarg);
             break;
         case 'q':
             if ((rc = vt_cli_int(cmd, usage, "--crf", optarg, 0, 51, &mo.crf)))
@@ -107,26 +100,15 @@ int vt_cmd_movie(int argc, char **argv)
             mo.preset = optarg;
             break;
         }
-        case 'C': {
-            int m = vt_render_color_parse(optarg);
-            if (m < 0)
-                return vt_cli_usage_error(cmd, usage,
-                                          "--color: '%s' is not layer, speed or spin", optarg);
-            ro.color = (vt_render_color)m;
-            break;
-        }
-        case 'n':
-            ro.chart = 0;
-            break;
-        case 'j':
-            if ((rc = vt_cli_int(cmd, usage, "--jobs", optarg, 1, 256, &jobs)))
-                return rc;
-            break;
         case 'h':
             fputs(usage, stdout);
             return VT_EXIT_OK;
         default:
-            return vt_cli_bad_option(cmd, usage, c, argv);
+            if ((rc = vt_cli_picture_option(cmd, usage, c, optarg, &pic)) < 0)
+                return vt_cli_bad_option(cmd, usage, c, argv);
+            if (rc)
+                return rc;
+            break;
         }
     }
     const char *run;
@@ -134,7 +116,7 @@ int vt_cmd_movie(int argc, char **argv)
         return rc;
     if (!out)
         return vt_cli_usage_error(cmd, usage, "missing -o FILE.mp4");
-    if (ro.width < 320 || ro.height < 180)
+    if (ro->width < 320 || ro->height < 180)
         return vt_cli_usage_error(cmd, usage, "--size: at least 320x180");
 
     vt_err err;
@@ -146,7 +128,7 @@ int vt_cmd_movie(int argc, char **argv)
     size_t first, last, *frames = NULL, count = 0, repeats = 0;
     vt_render_scene *sc = NULL;
     rc = VT_EXIT_FAIL;
-    if (vt_render_window(r, ca, cb, &first, &last, &err) != VT_OK) {
+    if (vt_render_window(r, pic.ca, pic.cb, &first, &last, &err) != VT_OK) {
         vt_cli_fail(&err);
         goto done;
     }
@@ -177,7 +159,7 @@ int vt_cmd_movie(int argc, char **argv)
                 "needs %.3g: %zu of %zu movie frames repeat the previous one (record more with "
                 "--frames-per-cycle, or lower --fps or --slowmo)\n",
                 fpc, mo.fps, slowmo, mo.fps * slowmo / h->freq, repeats, count);
-    if (vt_render_scene_from_reader(&sc, r, first, last, &ro, &err) != VT_OK) {
+    if (vt_render_scene_from_reader(&sc, r, first, last, ro, &err) != VT_OK) {
         vt_cli_fail(&err);
         goto done;
     }
@@ -187,7 +169,7 @@ int vt_cmd_movie(int argc, char **argv)
                          .scene = sc,
                          .frames = frames,
                          .count = count,
-                         .threads = jobs,
+                         .threads = pic.jobs,
                          .progress = movie_progress,
                          .user = &progress};
     double t0 = vt_cli_now();
@@ -200,7 +182,7 @@ int vt_cmd_movie(int argc, char **argv)
     double el = vt_cli_now() - t0;
     printf("wrote %s: %zu frames, %dx%d, %d fps, %.2f s; slow motion %.3g (one drive cycle "
            "lasts %.2f s); encoded in %.1f s (%.1f frames/s)\n",
-           out, count, ro.width, ro.height, mo.fps, (double)count / mo.fps, slowmo,
+           out, count, ro->width, ro->height, mo.fps, (double)count / mo.fps, slowmo,
            slowmo / h->freq, el, el > 0 ? count / el : 0.0);
     rc = VT_EXIT_OK;
 done:

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "picture_options.h"
 #include "vt_render.h"
 
 static const char usage[] =
@@ -41,13 +42,11 @@ int vt_cmd_render(int argc, char **argv)
         {"color", required_argument, NULL, 'C'},  {"no-chart", no_argument, NULL, 'n'},
         {"jobs", required_argument, NULL, 'j'},   {"force", no_argument, NULL, 'f'},
         {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
-    vt_render_opts ro;
-    vt_render_opts_default(&ro);
+    vt_cli_picture pic;
+    vt_cli_picture_default(&pic);
+    vt_render_opts *const ro = &pic.ro;
     const char *out = NULL;
-    double ca = -INFINITY, cb = INFINITY;
     int every = 1, force = 0, rc;
-    long nproc = sysconf(_SC_NPROCESSORS_ONLN);
-    int jobs = nproc > 0 ? (int)nproc : 1;
     optind = 1;
     opterr = 0;
     int c;
@@ -56,34 +55,8 @@ int vt_cmd_render(int argc, char **argv)
         case 'o':
             out = optarg;
             break;
-        case 's':
-            if (vt_render_parse_size(optarg, &ro.width, &ro.height))
-                return vt_cli_usage_error(cmd, usage,
-                                          "--size: '%s' is not WIDTHxHEIGHT (16..8192 each)",
-                                          optarg);
-            break;
-        case 'c':
-            if (vt_render_parse_cycles(optarg, &ca, &cb))
-                return vt_cli_usage_error(cmd, usage, "--cycles: '%s' is not a:b with a < b",
-                                          optarg);
-            break;
         case 'e':
             if ((rc = vt_cli_int(cmd, usage, "--every", optarg, 1, 1000000, &every)))
-                return rc;
-            break;
-        case 'C': {
-            int m = vt_render_color_parse(optarg);
-            if (m < 0)
-                return vt_cli_usage_error(cmd, usage,
-                                          "--color: '%s' is not layer, speed or spin", optarg);
-            ro.color = (vt_render_color)m;
-            break;
-        }
-        case 'n':
-            ro.chart = 0;
-            break;
-        case 'j':
-            if ((rc = vt_cli_int(cmd, usage, "--jobs", optarg, 1, 256, &jobs)))
                 return rc;
             break;
         case 'f':
@@ -93,7 +66,11 @@ int vt_cmd_render(int argc, char **argv)
             fputs(usage, stdout);
             return VT_EXIT_OK;
         default:
-            return vt_cli_bad_option(cmd, usage, c, argv);
+            if ((rc = vt_cli_picture_option(cmd, usage, c, optarg, &pic)) < 0)
+                return vt_cli_bad_option(cmd, usage, c, argv);
+            if (rc)
+                return rc;
+            break;
         }
     }
     const char *run;
@@ -101,7 +78,7 @@ int vt_cmd_render(int argc, char **argv)
         return rc;
     if (!out)
         return vt_cli_usage_error(cmd, usage, "missing -o DIR");
-    if (ro.width < 320 || ro.height < 180)
+    if (ro->width < 320 || ro->height < 180)
         return vt_cli_usage_error(cmd, usage, "--size: at least 320x180");
 
     vt_err err;
@@ -110,7 +87,7 @@ int vt_cmd_render(int argc, char **argv)
     if (vt_render_open_run(&r, run, &err) != VT_OK)
         return vt_cli_fail(&err);
     size_t first, last;
-    if (vt_render_window(r, ca, cb, &first, &last, &err) != VT_OK) {
+    if (vt_render_window(r, pic.ca, pic.cb, &first, &last, &err) != VT_OK) {
         vt_sim_frames_reader_close(r);
         return vt_cli_fail(&err);
     }
@@ -124,7 +101,7 @@ int vt_cmd_render(int argc, char **argv)
     for (size_t j = 0; j < count; j++)
         frames[j] = first + j * (size_t)every;
     rc = VT_EXIT_FAIL;
-    if (vt_render_scene_from_reader(&sc, r, first, last, &ro, &err) != VT_OK) {
+    if (vt_render_scene_from_reader(&sc, r, first, last, ro, &err) != VT_OK) {
         vt_cli_fail(&err);
         goto done;
     }
@@ -136,7 +113,7 @@ int vt_cmd_render(int argc, char **argv)
                          .scene = sc,
                          .frames = frames,
                          .count = count,
-                         .threads = jobs,
+                         .threads = pic.jobs,
                          .progress = render_progress,
                          .user = &progress};
     double t0 = vt_cli_now();
@@ -149,7 +126,7 @@ int vt_cmd_render(int argc, char **argv)
     double el = vt_cli_now() - t0;
     printf("wrote %zu frames (%dx%d, colour %s) to %s/frame_%06d.png .. frame_%06zu.png in %.1f s "
            "(%.1f frames/s)\n",
-           count, ro.width, ro.height, vt_render_color_name(ro.color), out, 0, count - 1, el,
+           count, ro->width, ro->height, vt_render_color_name(ro->color), out, 0, count - 1, el,
            el > 0 ? count / el : 0.0);
     rc = VT_EXIT_OK;
 done:
