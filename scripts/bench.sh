@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks: prints figures, asserts nothing. Run on an otherwise idle machine.
 #   engine    particle-steps per second and wall time of the H = 12 and H = 28 tubes
-#             (Gamma = 2, f = 10, 20 + 200 cycles, dt = 1e-4), best of REPEATS runs
+#             (Gamma = 2, f = 10, settling + 20 + 200 cycles, dt = 1e-4), best of REPEATS runs
 #   analysis  scripts/bench-analysis.sh (one 200-cycle analysis)
 #   render    scripts/bench-render.sh (movie and PNG frame rates), when present
 #   figures   scripts/bench-figures.sh (Fig. 1-3 from nothing), when present
@@ -18,19 +18,20 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 bench_engine() {
-  echo "== engine: Gamma = 2, f = 10 Hz, 20 + 200 cycles, dt = 1e-4 s (best of $REPEATS)"
+  echo "== engine: Gamma = 2, f = 10 Hz, settling + 20 + 200 cycles, dt = 1e-4 s (best of $REPEATS)"
   printf '%-6s %6s %12s %14s %18s\n' H N steps "wall (s)" "particle-steps/s"
   for H in 12 28; do
     best=""
     for _ in $(seq "$REPEATS"); do
       "$vtube" run -o "$tmp/e$H" --H "$H" --force -q
-      w=$(/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['wall_seconds'], j['N'], j['steps'])" "$tmp/e$H/run.json")
+      w=$(/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['wall_seconds'], j['N'], j['steps'] + j['settle_steps'])" "$tmp/e$H/run.json")
       set -- $w
       if [ -z "$best" ] || /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < float(sys.argv[2]) else 1)" "$1" "$best"; then
         best=$1; n=$2; steps=$3
       fi
     done
-    # wall_seconds covers settling too; particle-steps count the driven steps only
+    # steps = settling + driven; wall_seconds is the whole run inside the process (settling,
+    # vibration, writing series.csv), not the process start
     /usr/bin/python3 -c "import sys; w,n,s=float(sys.argv[1]),int(sys.argv[2]),int(sys.argv[3]); print('%-6s %6d %12d %14.3f %18.3g' % (sys.argv[4], n, s, w, n*s/w))" "$best" "$n" "$steps" "$H"
   done
 }

@@ -698,6 +698,14 @@ vt_status vt_sim_step(vt_sim *s, vt_err *err)
     return VT_OK;
 }
 
+void vt_sim_get_clock(const vt_sim *s, double *t, double *plate_y, int *contacts)
+{
+    double vp;
+    *t = s->t;
+    plate_state(s, s->t, plate_y, &vp);
+    *contacts = s->contacts;
+}
+
 void vt_sim_get_view(vt_sim *s, vt_sim_view *v)
 {
     for (int i = 0; i < s->n; i++) {

@@ -188,12 +188,12 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
                                                      (double)p->frames_per_cycle);
         }
         if (c >= transient_steps && c < total_steps && c % steps_per_sample == 0) {
-            double Y, R, KE;
+            double Y, R, KE, t, yp;
+            int contacts;
             vt_sim_observables(s, &Y, &R, &KE);
-            vt_sim_view v;
-            vt_sim_get_view(s, &v);
-            if (fprintf(f.series_fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", v.t, v.plate_y, Y, R, KE,
-                        v.contacts) < 0) {
+            vt_sim_get_clock(s, &t, &yp, &contacts);
+            if (fprintf(f.series_fp, "%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", t, yp, Y, R, KE,
+                        contacts) < 0) {
                 st = vt_err_set(err, VT_EIO, "cannot write %s: %s", f.series_tmp, strerror(errno));
                 goto done;
             }
@@ -233,6 +233,7 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
                             .damping = s->damp,
                             .amplitude = s->A,
                             .settle_time = t_settle,
+                            .settle_steps = (long)llround(t_settle / s->dt),
                             .settled = settled,
                             .steps = total_steps - s->step0,
                             .frames = p->frames_per_cycle > 0 ? frame_k : 0,

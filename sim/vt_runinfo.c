@@ -88,10 +88,13 @@ vt_status vt_sim_runinfo_write(const char *path, const vt_sim_params *p, const v
                                            "at the lowest point, t = -T/4"));
     bad |= put_real(o, "drive_start", info->drive_start);
     bad |= put_real(o, "wall_seconds", info->wall_seconds);
+    bad |= json_object_set_new(o, "settle_steps", json_integer(info->settle_steps));
+    /* Every step the engine integrated, settling included, over the whole wall time. */
     bad |= put_real(o, "particle_steps_per_second",
-                    info->wall_seconds > 0
-                        ? (double)info->n * (double)info->steps / info->wall_seconds
-                        : NAN);
+                    info->wall_seconds > 0 ? (double)info->n *
+                                                 (double)(info->steps + info->settle_steps) /
+                                                 info->wall_seconds
+                                           : NAN);
     if (bad) {
         json_decref(o);
         return vt_err_set(err, VT_ENOMEM, "out of memory building run.json");

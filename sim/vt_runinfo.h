@@ -13,6 +13,7 @@ typedef struct vt_sim_runinfo {
     double settle_time;  /* settling before the drive, s */
     int settled;         /* settling met its speed criterion */
     long steps;          /* driven steps */
+    long settle_steps;   /* steps integrated while settling */
     long frames;         /* frames written */
     double wall_seconds; /* wall-clock time of the run */
     const double *radius;/* [n] radii (for their statistics) */

@@ -113,6 +113,9 @@ typedef struct vt_sim_view {
 /* A view of the current state (x wrapped into [0, width)); valid until the next step. */
 void vt_sim_get_view(vt_sim *s, vt_sim_view *v);
 
+/* Drive clock, bottom plate height and contact count, without building a whole view. */
+void vt_sim_get_clock(const vt_sim *s, double *t, double *plate_y, int *contacts);
+
 /* Centre-of-mass height Y (particle average, as the paper), dispersion R, kinetic energy. */
 void vt_sim_observables(const vt_sim *s, double *Y, double *R, double *kinetic);
 
