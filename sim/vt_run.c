@@ -132,6 +132,7 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
         hooks->progress(hooks->user, "settle", 0, 1);
     int settled = 0;
     double t_settle = 0;
+    vt_sim_set_cancel(s, hooks ? hooks->cancel : NULL);
     if ((st = vt_sim_settle(s, &t_settle, &settled, err)) != VT_OK)
         goto done;
     if (!settled)
@@ -202,11 +203,12 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
             break;
         if ((st = vt_sim_step(s, err)) != VT_OK)
             goto done;
+        /* A cancel (SIGTERM from a scheduler) is seen within 1000 steps, whatever the length. */
+        if (hooks && hooks->cancel && (k + 1) % 1000 == 0 && *hooks->cancel) {
+            st = vt_err_set(err, VT_ECANCEL, "interrupted");
+            goto done;
+        }
         if (hooks && (k + 1) % report_every == 0) {
-            if (hooks->cancel && *hooks->cancel) {
-                st = vt_err_set(err, VT_ECANCEL, "interrupted");
-                goto done;
-            }
             if (hooks->progress) {
                 const char *phase = c + 1 < transient_steps ? "transient" : "measure";
                 hooks->progress(hooks->user, phase, (double)(k + 1), (double)driven_steps);

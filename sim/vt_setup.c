@@ -81,6 +81,11 @@ vt_status vt_sim_create(vt_sim **out, const vt_sim_params *p, vt_err *err)
     return st;
 }
 
+void vt_sim_set_cancel(vt_sim *s, const volatile int *flag)
+{
+    s->cancel = flag;
+}
+
 vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err)
 {
     /* The plate rests at y_rest; settled when every disk is slower than settle_speed, checked every
@@ -99,6 +104,8 @@ vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err)
             return st;
         }
         k++;
+        if (k % check == 0 && s->cancel && *s->cancel)
+            return vt_err_set(err, VT_ECANCEL, "interrupted while settling");
         if (k >= min_steps && k % check == 0) {
             double vmax2 = 0;
             for (int i = 0; i < s->n; i++) {

@@ -91,6 +91,9 @@ void vt_sim_set_walls(vt_sim *s, int on);
 
 /* Advance one step. Fails with VT_EPHYSICS naming the disk if one leaves the box. */
 vt_status vt_sim_step(vt_sim *s, vt_err *err);
+/* A flag that, once set (e.g. by a signal handler), makes vt_sim_settle stop with VT_ECANCEL;
+ * NULL for none. vt_sim_run_to_dir sets it from its hooks. */
+void vt_sim_set_cancel(vt_sim *s, const volatile int *flag);
 /* Let the pile settle with the plate at rest: returns the settling time used via *t_settle. */
 vt_status vt_sim_settle(vt_sim *s, double *t_settle, int *settled, vt_err *err);
 
