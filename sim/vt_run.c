@@ -109,11 +109,19 @@ vt_status vt_sim_run_to_dir(const vt_sim_params *p, const char *dir, const vt_si
 
     vt_sim *s = NULL;
     vt_status st = vt_sim_create(&s, p, err);
-    if (st == VT_OK && remove(f.json) != 0 && errno != ENOENT)
-        st = vt_err_set(err, VT_EIO, "cannot replace %s: %s", f.json, strerror(errno));
-    /* Until the new run.json lands, the directory no longer claims to hold a complete run. */
     if (st != VT_OK)
         return st;
+    /* A run written over an old one (--force) must not leave the old run's files beside it:
+     * run.json goes first, so the directory claims no complete run until the new one lands. */
+    static const char *const stale[] = {"run.json",     "series.csv", "frames.vtf", "analysis.json",
+                                        "spectrum.csv", "tau.csv",    "dtau.csv"};
+    for (size_t k = 0; k < sizeof stale / sizeof stale[0]; k++) {
+        char path[4096];
+        if (join(path, sizeof path, dir, stale[k]) == 0 && remove(path) != 0 && errno != ENOENT) {
+            vt_sim_free(s);
+            return vt_err_set(err, VT_EIO, "cannot replace %s: %s", path, strerror(errno));
+        }
+    }
     const int n = s->n;
     long steps_per_sample;
     vt_sim_effective_dt(p, &steps_per_sample);

@@ -94,8 +94,12 @@ try:
     # existing non-empty directory refused; --force accepted
     r = run(["run", "-o", good, "--H", "2", "--cycles", "1"])
     check(r.returncode == 1 and "--force" in r.stderr, "non-empty directory not refused")
+    open(os.path.join(good, "notes.txt"), "w").write("mine")
     r = run(["run", "-o", good, "--H", "2", "--cycles", "1", "--force", "-q"])
     check(r.returncode == 0 and r.stdout == "", "--force -q")
+    # the old run's frames do not stay beside the new run; other files are left alone
+    check(not os.path.exists(os.path.join(good, "frames.vtf")), "stale frames.vtf kept")
+    check(os.path.exists(os.path.join(good, "notes.txt")), "--force removed a foreign file")
 
     # a write error: exit 1, nothing that looks complete
     full = os.path.join(tmp, "full")
