@@ -38,9 +38,9 @@ typedef struct vt_sim_frames_header {
     uint32_t *layer;     /* [n] layer of each disk when the vibration started (0 = bottom) */
 } vt_sim_frames_header;
 
-/* One snapshot. t is seconds since the vibration started (negative while settling). */
+/* One snapshot. t is the drive clock in s (plate at A sin 2πft; the drive starts at t = −T/4). */
 typedef struct vt_sim_frame {
-    uint64_t step;       /* integration step index since the vibration started */
+    uint64_t step;       /* integration steps since the drive started */
     double t;            /* s */
     double plate_y;      /* bottom plate height, cm (top plate = plate_y + box_height) */
     double plate_v;      /* plate velocity, cm/s */
