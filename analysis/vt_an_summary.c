@@ -108,7 +108,9 @@ static int get_num(json_t *root, const char *key, int required, double *out, con
     char buf[64];
     snprintf(buf, sizeof buf, "%s", key);
     json_t *j = root;
-    for (char *tok = strtok(buf, "."); tok && j; tok = strtok(NULL, "."))
+    /* strtok_r: strtok's hidden state would be shared by threads collecting at once. */
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, ".", &save); tok && j; tok = strtok_r(NULL, ".", &save))
         j = json_object_get(j, tok);
     if (!j || json_is_null(j)) {
         *out = NAN;
