@@ -1,6 +1,8 @@
 # Each area keeps its own tests; labels: unit, physics, cli, image, movie, slow (not run by default).
 set(VT_TEST_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(VT_PYTHON /usr/bin/python3)
+# tests/check.h, the check harness of every C test program
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(render)

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "an_check.h"
+#include "check.h"
 #include "vt_an.h"
 
 /* The documented periodogram, by a direct DFT: P_k = c_k |X_k|^2 var / (df sum c|X|^2). */
@@ -183,5 +183,5 @@ int main(void)
     test_direct_dft();
     test_dominant();
     test_constant();
-    return an_report("test_spectrum");
+    return check_done("test_spectrum");
 }

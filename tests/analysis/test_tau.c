@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "an_check.h"
+#include "check.h"
 #include "vt_an.h"
 
 #define MAXN 20000
@@ -284,5 +284,5 @@ int main(void)
     test_minima_edges();
     test_q();
     test_cutoff_rules();
-    return an_report("test_tau");
+    return check_done("test_tau");
 }

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "an_check.h"
+#include "check.h"
 #include "vt_an.h"
 
 enum { NTHREAD = 4, NLEN = 3, REPS = 6 };
@@ -89,5 +89,5 @@ int main(void)
     }
     for (int k = 0; k < NLEN; k++)
         vt_an_series_free(series[k]);
-    return an_report("test_threads");
+    return check_done("test_threads");
 }

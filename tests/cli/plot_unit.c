@@ -4,19 +4,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "plot_toolkit.h"
 
-static int failures = 0;
-
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);                                   \
-            fprintf(stderr, __VA_ARGS__);                                                          \
-            fprintf(stderr, "\n");                                                                 \
-            failures++;                                                                            \
-        }                                                                                          \
-    } while (0)
 
 /* Expected major ticks and labels of [lo, hi]. */
 static void expect_ticks(double lo, double hi, int log, int target, int n, const double *v,
@@ -162,9 +152,9 @@ int main(int argc, char **argv)
     test_log();
     test_range();
     test_font();
-    if (failures)
-        fprintf(stderr, "%d failure(s)\n", failures);
+    if (check_failures)
+        fprintf(stderr, "%d failure(s)\n", check_failures);
     else
         printf("plot_unit: all checks passed\n");
-    return failures ? 1 : 0;
+    return check_failures ? 1 : 0;
 }

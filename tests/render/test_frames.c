@@ -6,18 +6,9 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "check.h"
 #include "vt_frames.h"
 
-static int failures;
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);                                   \
-            fprintf(stderr, __VA_ARGS__);                                                          \
-            fprintf(stderr, "\n");                                                                 \
-            failures++;                                                                            \
-        }                                                                                          \
-    } while (0)
 
 enum { N = 7, FRAMES = 5 };
 
@@ -274,8 +265,8 @@ int main(int argc, char **argv)
     test_bad_frame(path);
     test_write_error();
     unlink(path);
-    if (failures) {
-        fprintf(stderr, "%d failures\n", failures);
+    if (check_failures) {
+        fprintf(stderr, "%d failures\n", check_failures);
         return 1;
     }
     printf("frames: all checks passed\n");

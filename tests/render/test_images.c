@@ -14,19 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check.h"
 #include "synth.h"
 #include "vt_render.h"
 
-static int failures;
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);                                   \
-            fprintf(stderr, __VA_ARGS__);                                                          \
-            fprintf(stderr, "\n");                                                                 \
-            failures++;                                                                            \
-        }                                                                                          \
-    } while (0)
 
 /* The largest channel difference accepted against a reference: the renderer is deterministic on
  * one machine, so only a different pixman/cairo build may move a few levels. */
@@ -257,7 +248,7 @@ int main(int argc, char **argv)
                 CHECK(vt_render_canvas_write_png(cv, ref, &err) == VT_OK, "%s", err.msg);
                 printf("wrote %s\n", ref);
             } else if (!compare_case(c, cv, refdir, outdir)) {
-                failures++;
+                check_failures++;
             }
             vt_render_canvas_free(cv);
         }
@@ -267,8 +258,8 @@ int main(int argc, char **argv)
     }
     check_threads();
     check_font();
-    if (failures) {
-        fprintf(stderr, "%d failures\n", failures);
+    if (check_failures) {
+        fprintf(stderr, "%d failures\n", check_failures);
         return 1;
     }
     return 0;
