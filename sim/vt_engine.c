@@ -68,6 +68,7 @@ void vt_sim_free(vt_sim *s)
     free(s->plate_idx);
     free(s->plate_which);
     free(s->acc);
+    free(s->rowsum);
     free(s->wall_lo);
     free(s->wall_hi);
     free(s->wall_on);
@@ -133,6 +134,7 @@ vt_status vt_sim_create_with_radii(vt_sim **out, const vt_sim_params *p, int n,
     s->plate_idx = xcalloc(un, sizeof(int), &fail);
     s->plate_which = xcalloc(un, 1, &fail);
     s->acc = xcalloc(8 * un, sizeof(double), &fail);
+    s->rowsum = xcalloc(8 * un, sizeof(double), &fail);
     s->cell_of = xcalloc(un, sizeof(int), &fail);
     s->cell_disk = xcalloc(un + VT_SIM_LIST_PAD, sizeof(int), &fail);
     s->cell_xya = xcalloc(3 * (un + VT_SIM_LIST_PAD), sizeof(double), &fail);

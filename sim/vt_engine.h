@@ -85,8 +85,6 @@ typedef struct vt_sim_part {
      * counters one thread bumps do not share a line with what another reads. */
     _Alignas(64) int d0; /* disks d0 .. d1 − 1 (d0 a multiple of 8; the last part ends at n) */
     int d1;
-    int g0, g1;          /* the disks it drifts: an equal share of all (the drift of a disk
-                            is no sum, so any thread may do it), g0 a multiple of 8 */
     double frac;         /* its share of the step's work units (vt_sim_partition) */
     double busy_us;      /* its thread's time in the touches and totals since the partition */
     vt_sim_touch touch;  /* its touching entries this step */
@@ -146,6 +144,8 @@ struct vt_sim {
                               kernel reads of a disk, in one cache line (packed by the drift) */
     double *acc;           /* SCRATCH: [8 n] per disk fx, fy, tq, 0, gx, gy, gt, 0: the AVX2
                               kernel's force totals while it sums (copied to fx .. gt at the end) */
+    double *rowsum;        /* SCRATCH: [8 n] per disk the sums of its own row of the list, laid out
+                              as acc (−0 for a row with no contribution) */
     int use_avx2;          /* DERIVED: 1: forces through the AVX2 kernel and the per-disk passes
                               built for AVX2 (CPU checked at creation); the scalar and baseline
                               code give the same bits */

@@ -389,7 +389,7 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, vt_si
 }
 
 /* The totals of disks d0 .. d1 − 1 start at (0, −m g, 0) for (fx, fy, tq) and (gx, gy, gt): rows
- * from columns, 4 disks at a time (d0 a multiple of 4). */
+ * from columns, 4 disks at a time (d0 a multiple of 4); their row sums at −0, the identity. */
 __attribute__((target("avx2"))) static void acc_start(const vt_sim *s, double *acc, int d0, int d1)
 {
     int i0 = d0;
@@ -407,19 +407,26 @@ __attribute__((target("avx2"))) static void acc_start(const vt_sim *s, double *a
         _mm256_storeu_pd(acc + 8 * i, f0);
         _mm256_storeu_pd(acc + 8 * i + 4, f0);
     }
+    /* −0 is the identity of IEEE addition (x + −0 = x for every x, +0 and −0 included). */
+    const __m256d mzero = _mm256_set1_pd(-0.0);
+    for (int i = d0; i < d1; i++) {
+        _mm256_storeu_pd(s->rowsum + 8 * i, mzero);
+        _mm256_storeu_pd(s->rowsum + 8 * i + 4, mzero);
+    }
 }
 
-/* Back to the per-disk arrays fx .. gt: columns from rows, 4 disks at a time. */
+/* Back to the per-disk arrays fx .. gt, each the partners' total plus the own row's sum: columns
+ * from rows, 4 disks at a time. */
 __attribute__((target("avx2"))) static void acc_finish(vt_sim *s, const double *acc, int d0,
                                                       int d1)
 {
     int i0 = d0;
     for (; i0 + 4 <= d1; i0 += 4) {
-        const double *ac = acc + 8 * i0;
-        __m256d f0 = _mm256_loadu_pd(ac), f1 = _mm256_loadu_pd(ac + 8);
-        __m256d f2 = _mm256_loadu_pd(ac + 16), f3 = _mm256_loadu_pd(ac + 24);
-        __m256d g0 = _mm256_loadu_pd(ac + 4), g1 = _mm256_loadu_pd(ac + 12);
-        __m256d g2 = _mm256_loadu_pd(ac + 20), g3 = _mm256_loadu_pd(ac + 28);
+        const double *ac = acc + 8 * i0, *rs = s->rowsum + 8 * i0;
+#define ACC_ROW(o) _mm256_add_pd(_mm256_loadu_pd(ac + (o)), _mm256_loadu_pd(rs + (o)))
+        __m256d f0 = ACC_ROW(0), f1 = ACC_ROW(8), f2 = ACC_ROW(16), f3 = ACC_ROW(24);
+        __m256d g0 = ACC_ROW(4), g1 = ACC_ROW(12), g2 = ACC_ROW(20), g3 = ACC_ROW(28);
+#undef ACC_ROW
         transpose4(&f0, &f1, &f2, &f3);
         transpose4(&g0, &g1, &g2, &g3);
         _mm256_storeu_pd(s->fx + i0, f0);
@@ -430,13 +437,13 @@ __attribute__((target("avx2"))) static void acc_finish(vt_sim *s, const double *
         _mm256_storeu_pd(s->gt + i0, g2);
     }
     for (int i = i0; i < d1; i++) {
-        const double *ac = acc + 8 * i;
-        s->fx[i] = ac[0];
-        s->fy[i] = ac[1];
-        s->tq[i] = ac[2];
-        s->gx[i] = ac[4];
-        s->gy[i] = ac[5];
-        s->gt[i] = ac[6];
+        const double *ac = acc + 8 * i, *rs = s->rowsum + 8 * i;
+        s->fx[i] = ac[0] + rs[0];
+        s->fy[i] = ac[1] + rs[1];
+        s->tq[i] = ac[2] + rs[2];
+        s->gx[i] = ac[4] + rs[4];
+        s->gy[i] = ac[5] + rs[5];
+        s->gt[i] = ac[6] + rs[6];
     }
 }
 
@@ -464,8 +471,11 @@ __attribute__((target("avx2"))) static inline void partner_terms(const vt_sim *s
  * additions in the same order (x − y is x + (−y) in IEEE arithmetic, so the torque lane may add
  * −a_i F_s). The sequential order is kept across parts: a disk first takes the pairs of the rows
  * of earlier parts (their cross touches, in part order, each in list order), then those of its
- * own part's rows, then its own row's sums. The totals live in s->acc while summing and are
- * copied to fx .. gt at the end. Returns the overlapping pairs of the part's ongoing touches. */
+ * own part's rows, then its own row's sum. The partners' terms go into s->acc while summing, each
+ * row's sum into s->rowsum (its last value stored is the row's total), and the two are added as
+ * they are copied to fx .. gt at the end: the order of the scalar loop, which adds a row's sum
+ * once every earlier row has given its partner terms. Returns the overlapping pairs of the
+ * part's ongoing touches. */
 __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_sim_part *parts,
                                                           int part)
 {
@@ -495,19 +505,11 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_s
     const int *restrict ti = t->i, *restrict tj = t->j;
     const unsigned char *restrict ongoing = t->ongoing, *restrict edge_on = t->edge_on;
     const double *restrict out = t->out, *restrict edge = t->edge;
-    int contacts = 0, cur = -1;
+    double *restrict rowsum = s->rowsum;
+    int contacts = 0, prev = -1;
     __m256d fi = _mm256_setzero_pd(), gi = fi;
     for (int c = 0; c < m; c++) {
         const int i = ti[c], j = tj[c];
-        if (i != cur) {
-            if (cur >= 0) {
-                double *ac = acc + 8 * (size_t)cur;
-                _mm256_storeu_pd(ac, _mm256_add_pd(_mm256_loadu_pd(ac), fi));
-                _mm256_storeu_pd(ac + 4, _mm256_add_pd(_mm256_loadu_pd(ac + 4), gi));
-            }
-            cur = i;
-            fi = gi = _mm256_setzero_pd();
-        }
         __m256d vf_i, vf_j, vg_i, vg_j;
         if (ongoing[c]) {
             /* out = (fxv, fyv, a_i F_s, a_j F_s); gx = fx for an ongoing contact */
@@ -527,18 +529,19 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_s
             vf_j = _mm256_blend_pd(f, _mm256_mul_pd(aj, f), 4);
             vg_j = _mm256_blend_pd(g, _mm256_mul_pd(aj, g), 4);
         }
-        fi = _mm256_add_pd(fi, vf_i);
-        gi = _mm256_add_pd(gi, vg_i);
+        /* The row's sum from +0 at its first contribution (no branch on the row's end, which
+         * no predictor learns): the last value stored is the row's total. */
+        const __m256d fresh = _mm256_castsi256_pd(_mm256_set1_epi64x(-(long long)(i != prev)));
+        prev = i;
+        fi = _mm256_add_pd(_mm256_andnot_pd(fresh, fi), vf_i);
+        gi = _mm256_add_pd(_mm256_andnot_pd(fresh, gi), vg_i);
+        _mm256_storeu_pd(rowsum + 8 * (size_t)i, fi);
+        _mm256_storeu_pd(rowsum + 8 * (size_t)i + 4, gi);
         if (j < d1) { /* a partner in a later part takes this pair there */
             double *aj_ = acc + 8 * (size_t)j;
             _mm256_storeu_pd(aj_, _mm256_sub_pd(_mm256_loadu_pd(aj_), vf_j));
             _mm256_storeu_pd(aj_ + 4, _mm256_sub_pd(_mm256_loadu_pd(aj_ + 4), vg_j));
         }
-    }
-    if (cur >= 0) {
-        double *ac = acc + 8 * (size_t)cur;
-        _mm256_storeu_pd(ac, _mm256_add_pd(_mm256_loadu_pd(ac), fi));
-        _mm256_storeu_pd(ac + 4, _mm256_add_pd(_mm256_loadu_pd(ac + 4), gi));
     }
     acc_finish(s, acc, d0, d1);
     return contacts;

@@ -4,9 +4,9 @@
  * thread t owns part t: the drift, the kick and the plate forces of its disks, the rows of the
  * list that start at its disks (their touches, the law of those contacts), and the force totals
  * of its disks. A step is three phases with a barrier between them:
- *   1. drift of an equal share of the disks (and the box of their displacements since the list
- *      build); thread 0 advances the clock;
- *      then, when a pair not listed might touch, thread 0 rebuilds the list (the others wait);
+ *   1. drift of the own disks (and the box of their displacements since the list build);
+ *      thread 0 advances the clock; then, when a pair not listed might touch, the team rebuilds
+ *      the list (vt_neighbor.c);
  *   2. the touches of the own rows: selection, the law of the ongoing contacts, the contacts
  *      that begin or end (scalar law), and which touches have a partner in a later part;
  *   3. the totals of the own disks, the plates, the second half-kick.
@@ -160,9 +160,6 @@ int vt_sim_partition(vt_sim *s)
         P->d0 = d;
         P->d1 = r;
         d = r;
-        /* The drift: equal shares of the disks, in whole cache lines. */
-        P->g0 = (int)((long)n * t / T / 8 * 8);
-        P->g1 = t == T - 1 ? n : (int)((long)n * (t + 1) / T / 8 * 8);
         if (vt_sim_kernel_touch_reserve(&P->touch, start[P->d1] - start[P->d0]))
             return -1;
     }
@@ -189,8 +186,11 @@ static double now_us(void)
     return 1e6 * (double)ts.tv_sec + 1e-3 * (double)ts.tv_nsec;
 }
 
-/* 1. The drift of the part's drift range (or, for forces without a step, the predicted
- * velocities and records of those disks); thread 0 advances the clock. */
+/* 1. The drift of the part's disks (or, for forces without a step, the predicted velocities and
+ * records of those disks); thread 0 advances the clock. The thread that kicks a disk drifts it
+ * too, so that a disk's lines stay in one core's cache: on a machine whose cores are far apart
+ * (0.4 µs for a line to go there and back between the two cores of a cloud VM), equal shares of
+ * the drift moved the lines of the disks between the two splits every step. */
 static void phase_drift(step_job *J, int t)
 {
     vt_sim *s = J->s;
@@ -201,16 +201,16 @@ static void phase_drift(step_job *J, int t)
     if (J->initial) {
         P->box[4] = INFINITY;
         P->box[5] = -INFINITY;
-        for (int i = P->g0; i < P->g1; i++) {
+        for (int i = P->d0; i < P->d1; i++) {
             s->px[i] = s->vx[i];
             s->py[i] = s->vy[i];
             P->box[4] = s->y[i] < P->box[4] ? s->y[i] : P->box[4];
             P->box[5] = s->y[i] > P->box[5] ? s->y[i] : P->box[5];
         }
         if (s->use_avx2)
-            vt_sim_kernel_avx2_pack(s, P->g0, P->g1);
+            vt_sim_kernel_avx2_pack(s, P->d0, P->d1);
     } else {
-        vt_sim_drift_range(s, P->g0, P->g1, P->box);
+        vt_sim_drift_range(s, P->d0, P->d1, P->box);
         if (t == 0)
             vt_sim_advance_clock(s);
     }
