@@ -105,6 +105,20 @@ typedef struct vt_sim_part {
     int *rowpos;         /* [n + 1] its candidates per row, then its fill cursor in each row */
 } vt_sim_part;
 
+/* Whether a team runs its steps on its threads or every part in turn on thread 0 (vt_step.c):
+ * the same bytes either way, so the faster is chosen by timing both. Not state. */
+typedef struct vt_sim_team_choice {
+    int mode;               /* VT_SIM_TEAM_PROBE, VT_SIM_TEAM_THREADS or VT_SIM_TEAM_SERIAL */
+    long left;              /* steps left in the mode (when probing: in the block) */
+    int block;              /* probe block: even blocks run on the threads, odd ones in turn */
+    double us[2];           /* probe time of the timed steps: on the threads, in turn */
+    long steps[2];          /* probe steps timed */
+    double wait_us, busy_us; /* on the threads: thread 0's time at barriers and working in the
+                                current window (vt_step.c: a machine that became busy) */
+} vt_sim_team_choice;
+
+enum { VT_SIM_TEAM_PROBE, VT_SIM_TEAM_THREADS, VT_SIM_TEAM_SERIAL };
+
 struct vt_sim {
     vt_sim_params p;       /* DERIVED: parameters as given */
     int n;                 /* DERIVED: number of disks */
@@ -136,10 +150,7 @@ struct vt_sim {
     int nparts;            /* DERIVED: threads that run a step (vt_step.c) */
     vt_sim_part *parts;    /* SCRATCH: [nparts] their shares */
     struct vt_sim_pool *pool;  /* the threads when nparts > 1 (started at the first step) */
-    /* not state: how the team fares on a busy machine (vt_step.c) */
-    double team_wait_us, team_busy_us; /* thread 0's time at barriers and working in the
-                                          current window */
-    int serial_steps;      /* steps still to run in turn on one thread */
+    vt_sim_team_choice team; /* not state: whether the team or thread 0 alone runs the steps */
     double *rec;           /* SCRATCH: [8 n4] per disk x, y, px, py, vx, vy, ω, a: what the AVX2
                               kernel reads of a disk, in one cache line (packed by the drift) */
     double *acc;           /* SCRATCH: [8 n] per disk fx, fy, tq, 0, gx, gy, gt, 0: the AVX2

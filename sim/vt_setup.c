@@ -28,29 +28,47 @@ static vt_status draw_radii(const vt_sim_params *p, gsl_rng *rng, int n, double 
     return VT_OK;
 }
 
-/* Rows filled left to right with a small random gap; a row ends when the next disk would touch
- * the periodic image of the first. Rows stack with their tallest disk's diameter plus a gap. */
-static void place_column(vt_sim *s, gsl_rng *rng)
+/* A box of width 8 or more is filled in strips about VT_SIM_STRIP_WIDTH wide (at least that),
+ * each with an equal share of the disks in consecutive indices: the threads' parts, which are
+ * index ranges (vt_step.c), are then side by side, and the pairs that cross from one part to
+ * another (whose cache lines move between cores every step) lie along a strip's edge, some tens of
+ * them, instead of along a row across the whole box. Narrower boxes, the paper's tube among them,
+ * are one strip. */
+#define VT_SIM_STRIP_WIDTH 4.0
+
+/* Disks i0 .. i1 − 1 in rows from x0 to x0 + w, left to right with a small random gap; a row ends
+ * when the next disk would pass the strip's right edge (for a whole-width strip: touch the
+ * periodic image of the first). Rows stack with their tallest disk's diameter plus a gap. */
+static void place_strip(vt_sim *s, gsl_rng *rng, int i0, int i1, double x0, double w)
 {
     const double gap = 0.05 * s->p.radius_mean;
     double row_y = s->y_rest; /* bottom of the current row, above the resting plate */
     double cursor = 0.0, row_h = 0.0;
-    int row_first = 0;
-    for (int i = 0; i < s->n; i++) {
+    int row_first = i0;
+    for (int i = i0; i < i1; i++) {
         double d = 2.0 * s->a[i];
-        if (i > row_first && cursor + d + gap > s->width) {
+        if (i > row_first && cursor + d + gap > w) {
             row_y += row_h + gap;
             cursor = 0.0;
             row_h = 0.0;
             row_first = i;
         }
         double jitter = gap * gsl_rng_uniform(rng);
-        double x = cursor + jitter + s->a[i];
+        double x = x0 + cursor + jitter + s->a[i];
         cursor += d + gap;
         if (d > row_h)
             row_h = d;
         vt_sim_set_disk(s, i, x, row_y + gap + s->a[i], 0.0, 0.0, 0.0);
     }
+}
+
+static void place_column(vt_sim *s, gsl_rng *rng)
+{
+    const int strips = (int)fmax(1.0, floor(s->width / VT_SIM_STRIP_WIDTH));
+    const double w = s->width / strips;
+    for (int k = 0; k < strips; k++)
+        place_strip(s, rng, (int)((long)s->n * k / strips), (int)((long)s->n * (k + 1) / strips),
+                    k * w, w);
 }
 
 vt_status vt_sim_create(vt_sim **out, const vt_sim_params *p, vt_err *err)

@@ -343,30 +343,93 @@ static void step_serial(step_job *J)
     VT_PROF_PHASE(VT_PROF_OUTSIDE);
 }
 
-/* The team is judged over windows of VT_SIM_TEAM_WINDOW_US of thread 0's time: when it waited
- * at the barriers more than half as long as it worked (its partners wait for cores on a busy
- * machine; with the work shared equally, one thread alone would take about twice thread 0's
- * work, a little less since the team's memory traffic makes its work ~20% dearer), the next
- * VT_SIM_SERIAL_STEPS steps run on it alone; then the team is tried again. The window is long
- * enough that the few stalls of an idle machine (a thread preempted by the kernel for up to
- * ~10 ms) do not count, and a step that had to wake a sleeping thread is left out. */
-#define VT_SIM_TEAM_WINDOW_US 50000.0
-#define VT_SIM_SERIAL_STEPS 1000
+/* A team does not always pay: on a virtual machine whose cores are far apart (0.4 µs for a
+ * cache line to go to the other core and back) the lines that cross between the parts every
+ * step can cost more than the second core gives, and on a busy machine a partner waits for a
+ * core. So the team times itself against thread 0 alone (the parts in turn, the same bytes):
+ * VT_SIM_PROBE_BLOCKS blocks of VT_SIM_PROBE_BLOCK steps, alternately on the threads and in
+ * turn (two drive cycles at the defaults, so that both see every phase of the cycle), then the
+ * faster runs the next VT_SIM_CHOICE_STEPS steps, and the team probes again. A step that had to
+ * wake a sleeping thread is not timed (the wake-up belongs to the probe, not to either way). */
+#define VT_SIM_PROBE_BLOCK 100
+#define VT_SIM_PROBE_BLOCKS 20
+#define VT_SIM_CHOICE_STEPS 50000L
+/* The threads are kept only when they are faster by this factor (a tie runs on one core). */
+#define VT_SIM_TEAM_GAIN 0.97
 
+/* While on the threads, thread 0 also watches its waits over windows of VT_SIM_TEAM_WINDOW_US:
+ * when it waited at the barriers more than half as long as it worked (its partners wait for
+ * cores: the machine became busy), the team probes again at once. The window is long enough that
+ * the few stalls of an idle machine (a thread preempted for up to ~10 ms) do not count. */
+#define VT_SIM_TEAM_WINDOW_US 50000.0
+
+static void team_probe_start(vt_sim_team_choice *c)
+{
+    *c = (vt_sim_team_choice){.mode = VT_SIM_TEAM_PROBE, .left = VT_SIM_PROBE_BLOCK};
+}
+
+/* 1 when the next step runs in turn on thread 0. */
+static int team_serial_next(const vt_sim_team_choice *c)
+{
+    return c->mode == VT_SIM_TEAM_SERIAL || (c->mode == VT_SIM_TEAM_PROBE && (c->block & 1));
+}
+
+/* After a step of us µs (serial: in turn; woke: it woke a sleeping thread; waited: thread 0's
+ * barrier waits on the threads): the probe's times, the choice, the watch of the waits. */
+static void team_account(vt_sim_team_choice *c, int serial, double us, int woke, double waited)
+{
+    if (c->mode == VT_SIM_TEAM_PROBE) {
+        if (!woke) {
+            c->us[serial] += us;
+            c->steps[serial]++;
+        }
+        if (--c->left > 0)
+            return;
+        c->left = VT_SIM_PROBE_BLOCK;
+        if (++c->block < VT_SIM_PROBE_BLOCKS)
+            return;
+        const int timed = c->steps[0] > 0 && c->steps[1] > 0;
+        const double on_threads = timed ? c->us[0] / (double)c->steps[0] : 0;
+        const double in_turn = timed ? c->us[1] / (double)c->steps[1] : 0;
+        c->mode = !timed || on_threads < VT_SIM_TEAM_GAIN * in_turn ? VT_SIM_TEAM_THREADS
+                                                                      : VT_SIM_TEAM_SERIAL;
+        c->left = VT_SIM_CHOICE_STEPS;
+        c->wait_us = c->busy_us = 0;
+        return;
+    }
+    if (c->mode == VT_SIM_TEAM_THREADS && !woke) {
+        c->wait_us += waited;
+        c->busy_us += us - waited;
+        if (c->wait_us + c->busy_us >= VT_SIM_TEAM_WINDOW_US) {
+            const int busy_machine = c->wait_us > 0.5 * c->busy_us;
+            c->wait_us = c->busy_us = 0;
+            if (busy_machine) {
+                team_probe_start(c);
+                return;
+            }
+        }
+    }
+    if (--c->left <= 0)
+        team_probe_start(c);
+}
+
+/* One step on a team: on its threads or in turn on thread 0, as chosen. */
 static void team_step(vt_sim *s, step_job *J)
 {
+    vt_sim_team_choice *c = &s->team;
+    if (c->left <= 0) /* the first step of this team */
+        team_probe_start(c);
+    const int serial = team_serial_next(c);
     const double t0 = now_us();
-    int woke;
-    const double waited = vt_sim_pool_run(s->pool, step_phases, J, &woke);
-    if (woke) /* the wake-up after a pause (a checkpoint, a frame) says nothing of the load */
-        return;
-    s->team_wait_us += waited;
-    s->team_busy_us += now_us() - t0 - waited;
-    if (s->team_wait_us + s->team_busy_us < VT_SIM_TEAM_WINDOW_US)
-        return;
-    if (s->team_wait_us > 0.5 * s->team_busy_us)
-        s->serial_steps = VT_SIM_SERIAL_STEPS;
-    s->team_wait_us = s->team_busy_us = 0;
+    int woke = 0;
+    double waited = 0;
+    if (serial) {
+        VT_PROF_COUNT(VT_PROF_SERIAL_STEPS);
+        step_serial(J);
+    } else {
+        waited = vt_sim_pool_run(s->pool, step_phases, J, &woke);
+    }
+    team_account(c, serial, now_us() - t0, woke, waited);
 }
 
 /* Run the phases on every part; then what is not a sum of one disk, in part order. */
@@ -380,12 +443,8 @@ static vt_status run_step(vt_sim *s, int initial, vt_err *err)
     step_job J = {.s = s, .initial = initial, .st = VT_OK, .err = err};
     VT_PROF_COUNT(VT_PROF_STEPS);
     atomic_store(&s->build_fail, 0);
-    if (s->pool && s->serial_steps == 0) {
+    if (s->pool) {
         team_step(s, &J);
-    } else if (s->pool) {
-        VT_PROF_COUNT(VT_PROF_SERIAL_STEPS);
-        step_serial(&J);
-        s->serial_steps--;
     } else {
         step_phases(&J, 0, 1);
         VT_PROF_PHASE(VT_PROF_OUTSIDE);

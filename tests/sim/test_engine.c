@@ -205,6 +205,45 @@ static double candidates_per_disk(double width)
     return c;
 }
 
+/* The initial column of a box of width w: no two disks overlap (all pairs, nearest periodic
+ * image), every disk lies above the resting plate and inside [0, w); a box of width 8 or more is
+ * filled in strips of 4 to 8, each with its share of consecutive indices (so that the threads'
+ * index ranges are side by side, vt_setup.c). */
+static void initial_column(double width)
+{
+    vt_sim_params p;
+    vt_sim_params_default(&p);
+    p.H = 12;
+    p.width = width;
+    vt_sim *s;
+    vt_err err = {0};
+    REQUIRE(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    const int n = s->n;
+    const int strips = width >= 8 ? (int)(width / 4) : 1;
+    long overlaps = 0, outside = 0, wrong_strip = 0;
+    for (int i = 0; i < n; i++) {
+        if (!(s->x[i] - s->a[i] >= 0 && s->x[i] + s->a[i] <= width) || s->y[i] - s->a[i] < s->y_rest)
+            outside++;
+        for (int j = i + 1; j < n; j++) {
+            double dx = fabs(s->x[i] - s->x[j]);
+            dx = fmin(dx, width - dx);
+            const double dy = s->y[i] - s->y[j], r = s->a[i] + s->a[j];
+            overlaps += dx * dx + dy * dy < r * r;
+        }
+    }
+    /* Strip k holds indices n k / strips .. n (k + 1) / strips − 1, all within its x range. */
+    const double w = width / strips;
+    for (int k = 0; k < strips; k++)
+        for (int i = (int)((long)n * k / strips); i < (int)((long)n * (k + 1) / strips); i++)
+            wrong_strip += s->x[i] - s->a[i] < k * w || s->x[i] + s->a[i] > (k + 1) * w;
+    printf("  width %g: %d disks in %d strip(s): %ld overlaps, %ld outside, %ld off their strip\n",
+           width, n, strips, overlaps, outside, wrong_strip);
+    CHECK(overlaps == 0 && outside == 0 && wrong_strip == 0,
+          "initial column of width %g: %ld overlapping pairs, %ld disks outside, %ld off their strip",
+          width, overlaps, outside, wrong_strip);
+    vt_sim_free(s);
+}
+
 /* A disk shot through the lid: the error names the lid, not the bottom plate. */
 static void escape_through_lid(void)
 {
@@ -230,6 +269,9 @@ static void escape_through_lid(void)
 int main(void)
 {
     escape_through_lid();
+    const double widths[] = {1, 4, 7.9, 8, 16, 21.5, 64};
+    for (size_t k = 0; k < sizeof widths / sizeof widths[0]; k++)
+        initial_column(widths[k]);
     momentum_oblique();
     /* Without drive the energy never rises: with the truncated shear law, and with the literal
      * law when there is no friction. With friction the literal law (δs keeps growing past the

@@ -1,6 +1,6 @@
 /* A step split into parts gives the bytes of the whole step: one engine on one part, one on
- * three parts run by three threads, and one on three parts run in turn on one thread (the
- * fallback vt_step.c takes when the threads wait for cores), compared after every step on a
+ * three parts run by three threads, and one on three parts run in turn on one thread (what
+ * vt_step.c runs when the threads are not faster), compared after every step on a
  * wide pile that rebuilds its list and whose parts exchange pairs. Skipped (77) without AVX2,
  * where a run has one part. */
 #include <stdlib.h>
@@ -8,6 +8,12 @@
 
 #include "check.h"
 #include "vt_engine.h"
+
+/* The team runs every step its own way, however fast each way is on this machine. */
+static void keep_mode(vt_sim *s, int mode)
+{
+    s->team = (vt_sim_team_choice){.mode = mode, .left = 1L << 40};
+}
 
 static int same_state(const vt_sim *a, const vt_sim *b)
 {
@@ -41,7 +47,6 @@ int main(void)
     REQUIRE(vt_sim_create(&turns, &p, &err) == VT_OK, "%s", err.msg);
     REQUIRE(one->nparts == 1 && team->nparts == 3 && turns->nparts == 3,
             "parts %d, %d, %d (expected 1, 3, 3)", one->nparts, team->nparts, turns->nparts);
-    turns->serial_steps = 1 << 30; /* never the team */
     vt_sim *e[3] = {one, team, turns};
     const char *name[3] = {"one part", "three threads", "three parts in turn"};
     long step = 0, fails = 0;
@@ -49,7 +54,8 @@ int main(void)
         for (int k = 0; k < 3; k++)
             vt_sim_set_drive(e[k], phase); /* settling, then the drive */
         for (int n = 0; n < 2500 && !fails; n++, step++) {
-            team->team_wait_us = 0; /* the team keeps its threads, however busy the machine */
+            keep_mode(team, VT_SIM_TEAM_THREADS);
+            keep_mode(turns, VT_SIM_TEAM_SERIAL);
             for (int k = 0; k < 3; k++)
                 REQUIRE(vt_sim_step(e[k], &err) == VT_OK, "%s, step %ld: %s", name[k], step,
                         err.msg);
