@@ -64,7 +64,9 @@ static void place_strip(vt_sim *s, gsl_rng *rng, int i0, int i1, double x0, doub
 
 static void place_column(vt_sim *s, gsl_rng *rng)
 {
-    const int strips = (int)fmax(1.0, floor(s->width / VT_SIM_STRIP_WIDTH));
+    /* At most one strip a disk (a width read from a file may be anything the checks allow). */
+    const double fit = floor(s->width / VT_SIM_STRIP_WIDTH);
+    const int strips = !(fit > 1) ? 1 : (fit < s->n ? (int)fit : s->n);
     const double w = s->width / strips;
     for (int k = 0; k < strips; k++)
         place_strip(s, rng, (int)((long)s->n * k / strips), (int)((long)s->n * (k + 1) / strips),

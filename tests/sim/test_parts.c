@@ -12,7 +12,7 @@
 /* The team runs every step its own way, however fast each way is on this machine. */
 static void keep_mode(vt_sim *s, int mode)
 {
-    s->team = (vt_sim_team_choice){.mode = mode, .left = 1L << 40};
+    s->team = (vt_sim_team_choice){.mode = mode, .left = 1L << 30};
 }
 
 static int same_state(const vt_sim *a, const vt_sim *b)
