@@ -166,7 +166,7 @@ static vt_status grid_sort(vt_sim *s, const grid *g, vt_err *err)
         int cy = (int)((y[i] - g->ymin) * inv_ch);
         if (cy >= g->ncy)
             cy = g->ncy - 1;
-        cof[i] = cy * g->ncx + cx;
+        cof[i] = cx * g->ncy + cy;
         cstart[cof[i] + 2]++;
     }
     for (int c = 0; c < g->ncell; c++)
@@ -182,40 +182,23 @@ static vt_status grid_sort(vt_sim *s, const grid *g, vt_err *err)
 }
 
 /* The index ranges of sorted disks that a disk of cell (cx, cy) is tested against, besides the
- * rest of its own cell: the cell to its right and the three of the next row (a half stencil),
- * merged where they are contiguous. *own_end: where the own-cell range ends (its right neighbour
- * or the cell above may continue it). Returns the number of other ranges in r. */
+ * rest of its own cell: the cell above it and the three of the next column (a half stencil).
+ * Cells are numbered column by column (c = cx ncy + cy), so the cell above continues the own
+ * range and the next column's three are one range; and the threads' cells (equal counts of
+ * disks, in cell order) are columns side by side, as their parts are in a box filled in strips
+ * (vt_setup.c): the pairs a thread finds mostly belong to its own rows. *own_end: where the
+ * own-cell range ends. Returns the number of other ranges in r. */
 static int stencil_ranges(const grid *g, const int *cstart, int cx, int cy, int *own_end,
-                          int r[4][2])
+                          int r[1][2])
 {
-    const int ncx = g->ncx, c = cy * ncx + cx;
-    int nr = 0;
-    *own_end = cstart[c + 1];
-    if (ncx == 1) { /* a column of cells: the one above follows in the sorted order */
-        if (cy + 1 < g->ncy)
-            *own_end = cstart[c + 2];
+    const int ncy = g->ncy, c = cx * ncy + cy;
+    *own_end = cstart[c + (cy + 1 < ncy ? 2 : 1)];
+    if (g->ncx == 1)
         return 0;
-    }
-    if (cx + 1 < ncx) {
-        *own_end = cstart[c + 2];
-    } else {
-        r[nr][0] = cstart[cy * ncx];
-        r[nr++][1] = cstart[cy * ncx + 1];
-    }
-    if (cy + 1 < g->ncy) {
-        const int row = (cy + 1) * ncx;
-        if (cx >= 1 && cx + 1 < ncx) {
-            r[nr][0] = cstart[row + cx - 1];
-            r[nr++][1] = cstart[row + cx + 2];
-        } else {
-            for (int d = -1; d <= 1; d++) {
-                const int nx = (cx + d + ncx) % ncx;
-                r[nr][0] = cstart[row + nx];
-                r[nr++][1] = cstart[row + nx + 1];
-            }
-        }
-    }
-    return nr;
+    const int col = (cx + 1 == g->ncx ? 0 : cx + 1) * ncy;
+    r[0][0] = cstart[col + (cy > 0 ? cy - 1 : 0)];
+    r[0][1] = cstart[col + (cy + 1 < ncy ? cy + 2 : ncy)];
+    return 1;
 }
 
 /* Candidates among the sorted disks v0 .. v1 − 1 for disk p at (xp, yp) with reach ap − a_v,
@@ -244,7 +227,7 @@ static int test_range(const vt_sim *s, const double *restrict sx, const double *
 
 /* The pairs within reach (gap below the skin) of the disks of cells c0 .. c1 − 1 into the
  * part's candidates, in no particular order: each sorted disk against the rest of its cell,
- * then the cell to its right and the three of the next row (a half stencil). Returns their
+ * then the cell above it and the three of the next column (a half stencil). Returns their
  * number, or −1 when out of memory. */
 static int find_candidates(const vt_sim *s, const grid *g, vt_sim_part *P, int c0, int c1)
 {
@@ -257,8 +240,8 @@ static int find_candidates(const vt_sim *s, const grid *g, vt_sim_part *P, int c
     for (int c = c0; c < c1; c++) {
         if (cstart[c + 1] == cstart[c])
             continue;
-        const int cy = c / g->ncx, cx = c - cy * g->ncx;
-        int r[4][2], own_end;
+        const int cx = c / g->ncy, cy = c - cx * g->ncy;
+        int r[1][2], own_end;
         const int nr = stencil_ranges(g, cstart, cx, cy, &own_end, r);
         for (int u = cstart[c]; u < cstart[c + 1]; u++) {
             /* Room for u against every disk (and 4 lanes), so the tests need no branch. */
