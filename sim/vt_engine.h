@@ -119,6 +119,22 @@ typedef struct vt_sim_team_choice {
 
 enum { VT_SIM_TEAM_PROBE, VT_SIM_TEAM_THREADS, VT_SIM_TEAM_SERIAL };
 
+/* The probe: VT_SIM_PROBE_BLOCKS blocks of VT_SIM_PROBE_BLOCK steps, alternately on the threads
+ * and in turn; the faster way then runs VT_SIM_CHOICE_STEPS steps, the threads only when faster
+ * by the factor VT_SIM_TEAM_GAIN (a tie runs on one core); on the threads, thread 0's waits are
+ * judged over windows of VT_SIM_TEAM_WINDOW_US (vt_step.c). */
+#define VT_SIM_PROBE_BLOCK 100
+#define VT_SIM_PROBE_BLOCKS 20
+#define VT_SIM_CHOICE_STEPS 50000L
+#define VT_SIM_TEAM_GAIN 0.97
+#define VT_SIM_TEAM_WINDOW_US 50000.0
+/* The choice as a pure function of the steps' times (vt_step.c): start a probe; whether the next
+ * step runs in turn on thread 0; account for a step of us µs (serial: it ran in turn; woke: it
+ * woke a sleeping thread, not timed; waited: thread 0's barrier waits on the threads). */
+void vt_sim_team_probe_start(vt_sim_team_choice *c);
+int vt_sim_team_serial_next(const vt_sim_team_choice *c);
+void vt_sim_team_account(vt_sim_team_choice *c, int serial, double us, int woke, double waited);
+
 struct vt_sim {
     vt_sim_params p;       /* DERIVED: parameters as given */
     int n;                 /* DERIVED: number of disks */

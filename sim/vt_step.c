@@ -350,33 +350,24 @@ static void step_serial(step_job *J)
  * VT_SIM_PROBE_BLOCKS blocks of VT_SIM_PROBE_BLOCK steps, alternately on the threads and in
  * turn (two drive cycles at the defaults, so that both see every phase of the cycle), then the
  * faster runs the next VT_SIM_CHOICE_STEPS steps, and the team probes again. A step that had to
- * wake a sleeping thread is not timed (the wake-up belongs to the probe, not to either way). */
-#define VT_SIM_PROBE_BLOCK 100
-#define VT_SIM_PROBE_BLOCKS 20
-#define VT_SIM_CHOICE_STEPS 50000L
-/* The threads are kept only when they are faster by this factor (a tie runs on one core). */
-#define VT_SIM_TEAM_GAIN 0.97
-
-/* While on the threads, thread 0 also watches its waits over windows of VT_SIM_TEAM_WINDOW_US:
+ * wake a sleeping thread is not timed (the wake-up belongs to the probe, not to either way).
+ * The constants are in vt_engine.h.
+ *
+ * While on the threads, thread 0 also watches its waits over windows of VT_SIM_TEAM_WINDOW_US:
  * when it waited at the barriers more than half as long as it worked (its partners wait for
  * cores: the machine became busy), the team probes again at once. The window is long enough that
  * the few stalls of an idle machine (a thread preempted for up to ~10 ms) do not count. */
-#define VT_SIM_TEAM_WINDOW_US 50000.0
-
-static void team_probe_start(vt_sim_team_choice *c)
+void vt_sim_team_probe_start(vt_sim_team_choice *c)
 {
     *c = (vt_sim_team_choice){.mode = VT_SIM_TEAM_PROBE, .left = VT_SIM_PROBE_BLOCK};
 }
 
-/* 1 when the next step runs in turn on thread 0. */
-static int team_serial_next(const vt_sim_team_choice *c)
+int vt_sim_team_serial_next(const vt_sim_team_choice *c)
 {
     return c->mode == VT_SIM_TEAM_SERIAL || (c->mode == VT_SIM_TEAM_PROBE && (c->block & 1));
 }
 
-/* After a step of us µs (serial: in turn; woke: it woke a sleeping thread; waited: thread 0's
- * barrier waits on the threads): the probe's times, the choice, the watch of the waits. */
-static void team_account(vt_sim_team_choice *c, int serial, double us, int woke, double waited)
+void vt_sim_team_account(vt_sim_team_choice *c, int serial, double us, int woke, double waited)
 {
     if (c->mode == VT_SIM_TEAM_PROBE) {
         if (!woke) {
@@ -404,13 +395,13 @@ static void team_account(vt_sim_team_choice *c, int serial, double us, int woke,
             const int busy_machine = c->wait_us > 0.5 * c->busy_us;
             c->wait_us = c->busy_us = 0;
             if (busy_machine) {
-                team_probe_start(c);
+                vt_sim_team_probe_start(c);
                 return;
             }
         }
     }
     if (--c->left <= 0)
-        team_probe_start(c);
+        vt_sim_team_probe_start(c);
 }
 
 /* One step on a team: on its threads or in turn on thread 0, as chosen. */
@@ -418,8 +409,8 @@ static void team_step(vt_sim *s, step_job *J)
 {
     vt_sim_team_choice *c = &s->team;
     if (c->left <= 0) /* the first step of this team */
-        team_probe_start(c);
-    const int serial = team_serial_next(c);
+        vt_sim_team_probe_start(c);
+    const int serial = vt_sim_team_serial_next(c);
     const double t0 = now_us();
     int woke = 0;
     double waited = 0;
@@ -429,7 +420,7 @@ static void team_step(vt_sim *s, step_job *J)
     } else {
         waited = vt_sim_pool_run(s->pool, step_phases, J, &woke);
     }
-    team_account(c, serial, now_us() - t0, woke, waited);
+    vt_sim_team_account(c, serial, now_us() - t0, woke, waited);
 }
 
 /* Run the phases on every part; then what is not a sum of one disk, in part order. */

@@ -1,5 +1,5 @@
 # Engine tests: the contact law by hand, engine invariants, the analytic validation, the CLI.
-foreach(t test_contact test_engine test_kernels test_parts test_fmt)
+foreach(t test_contact test_engine test_kernels test_parts test_team test_fmt)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE vtsim)
   # white-box tests of the engine read its private state
@@ -15,6 +15,8 @@ set_tests_properties(sim_test_engine PROPERTIES LABELS "unit;physics")
 set_tests_properties(sim_test_kernels PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)
 # A step in parts (threads, or in turn on one thread) against the whole step; 77 = no AVX2.
 set_tests_properties(sim_test_parts PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)
+# The choice between a team's threads and its parts in turn, fed with made-up step times.
+set_tests_properties(sim_test_team PROPERTIES LABELS "unit")
 
 add_test(NAME sim_validate COMMAND vtube validate)
 set_tests_properties(sim_validate PROPERTIES LABELS "physics")
