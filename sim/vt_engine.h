@@ -103,6 +103,8 @@ typedef struct vt_sim_part {
     int cand_cap, ncand;
     long tested;         /* pairs examined */
     int *rowpos;         /* [n + 1] its candidates per row, then its fill cursor in each row */
+    int *cellpos;        /* its disks per cell, then its fill cursor in each cell */
+    int cellpos_cap;
 } vt_sim_part;
 
 /* Whether a team runs its steps on its threads or every part in turn on thread 0 (vt_step.c):

@@ -148,18 +148,19 @@ static grid grid_layout(const vt_sim *s, double ymin, double ymax)
 /* The disks sorted by cell (counting sort, stable in the disk index) into contiguous arrays, so
  * that a cell's candidates are an index range (tested 4 at a time with AVX2): cell c holds the
  * sorted disks cell_start[c] .. cell_start[c + 1] − 1, with wrapped x, y and radius in
- * cell_xya. */
-static vt_status grid_sort(vt_sim *s, const grid *g, vt_err *err)
+ * cell_xya. A team sorts in three passes, each thread on the disks of its part (its cells are
+ * mostly its own in a box of strips, so few lines move between the cores; one thread alone takes
+ * all disks, whatever the parts): 1. each disk's cell
+ * and the part's count per cell; 2. (thread 0) the cell starts, and in each cell the slots of
+ * part 0's disks, then part 1's, ...: the order of the disk indices; 3. the part's disks into
+ * their slots. */
+static void cell_count(vt_sim *s, const grid *g, vt_sim_part *P, int i0, int i1)
 {
-    const int n = s->n, pad = VT_SIM_LIST_PAD;
-    if (grow_int(&s->cell_start, g->ncell + 2, &s->cell_cap))
-        return vt_err_set(err, VT_ENOMEM, "out of memory for the cell grid (%d cells)", g->ncell);
-    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
-    int *restrict cstart = s->cell_start, *restrict cof = s->cell_of, *restrict cdisk = s->cell_disk;
-    double *restrict sx = s->cell_xya, *restrict sy = sx + n + pad, *restrict sa = sy + n + pad;
-    memset(cstart, 0, (size_t)(g->ncell + 2) * sizeof *cstart);
+    const double *restrict x = s->x, *restrict y = s->y;
+    int *restrict cof = s->cell_of, *restrict cnt = P->cellpos;
+    memset(cnt, 0, (size_t)g->ncell * sizeof *cnt);
     const double w = s->width, inv_cw = 1.0 / g->cw, inv_ch = 1.0 / g->ch, inv_w = 1.0 / w;
-    for (int i = 0; i < n; i++) {
+    for (int i = i0; i < i1; i++) {
         int cx = (int)(wrap(x[i], w, inv_w) * inv_cw);
         if (cx >= g->ncx)
             cx = g->ncx - 1;
@@ -167,18 +168,41 @@ static vt_status grid_sort(vt_sim *s, const grid *g, vt_err *err)
         if (cy >= g->ncy)
             cy = g->ncy - 1;
         cof[i] = cx * g->ncy + cy;
-        cstart[cof[i] + 2]++;
+        cnt[cof[i]]++;
     }
-    for (int c = 0; c < g->ncell; c++)
-        cstart[c + 2] += cstart[c + 1];
-    for (int i = 0; i < n; i++) { /* cstart[c + 1] is the fill cursor of cell c */
-        int u = cstart[cof[i] + 1]++;
+}
+
+static void cell_starts(vt_sim *s, const grid *g, int nt)
+{
+    int *restrict cstart = s->cell_start;
+    int o = 0;
+    for (int c = 0; c < g->ncell; c++) {
+        cstart[c] = o;
+        for (int t = 0; t < nt; t++) {
+            int *pos = s->parts[t].cellpos;
+            const int k = pos[c];
+            pos[c] = o; /* the part's fill cursor in the cell */
+            o += k;
+        }
+    }
+    cstart[g->ncell] = cstart[g->ncell + 1] = o;
+}
+
+static void cell_fill(vt_sim *s, vt_sim_part *P, int i0, int i1)
+{
+    const int n = s->n, pad = VT_SIM_LIST_PAD;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict a = s->a;
+    const int *restrict cof = s->cell_of;
+    int *restrict cur = P->cellpos, *restrict cdisk = s->cell_disk;
+    double *restrict sx = s->cell_xya, *restrict sy = sx + n + pad, *restrict sa = sy + n + pad;
+    const double w = s->width, inv_w = 1.0 / w;
+    for (int i = i0; i < i1; i++) {
+        const int u = cur[cof[i]]++;
         cdisk[u] = i;
         sx[u] = wrap(x[i], w, inv_w);
         sy[u] = y[i];
         sa[u] = a[i];
     }
-    return VT_OK;
 }
 
 /* The index ranges of sorted disks that a disk of cell (cx, cy) is tested against, besides the
@@ -398,25 +422,38 @@ vt_status vt_sim_neighbor_build_team(vt_sim *s, int t, int nt, const double yr[2
 {
     vt_sim_part *P = &s->parts[t];
     const int n = s->n;
-    /* 1. The cell grid, and the cells of each thread (about equal in disks). One thread sorts
-     * the disks into cells: when both do their halves, the lines they write move between the
-     * cores, and each half takes as long as the whole on one. */
+    /* 1. The cell grid; the disks sorted into cells (three passes, see cell_count); the cells of each
+     * thread (about equal in disks). */
     VT_PROF_PHASE(VT_PROF_BUILD_GRID);
     if (t == 0) {
         s->grid = grid_layout(s, yr[0], yr[1]);
-        if (grid_sort(s, &s->grid, err) != VT_OK) {
-            atomic_store(&s->build_fail, 1);
-        } else {
-            int c = 0;
-            for (int u = 0; u < nt; u++) {
-                s->parts[u].c0 = c;
-                const int want = (int)((long)n * (u + 1) / nt);
-                while (c < s->grid.ncell && (u == nt - 1 || s->cell_start[c + 1] <= want))
-                    c++;
-                s->parts[u].c1 = c;
-            }
+        if (grow_int(&s->cell_start, s->grid.ncell + 2, &s->cell_cap))
+            build_fail(s, err, "the cell grid");
+    }
+    if (build_sync(s, t, nt))
+        return VT_ENOMEM;
+    /* The disks this thread sorts: its part's, or all when it builds alone. */
+    const int i0 = nt > 1 ? P->d0 : 0, i1 = nt > 1 ? P->d1 : n;
+    if (grow_int(&P->cellpos, s->grid.ncell + 2, &P->cellpos_cap))
+        build_fail(s, err, "the cell grid");
+    else
+        cell_count(s, &s->grid, P, i0, i1);
+    if (build_sync(s, t, nt))
+        return VT_ENOMEM;
+    if (t == 0) {
+        cell_starts(s, &s->grid, nt);
+        int c = 0;
+        for (int u = 0; u < nt; u++) {
+            s->parts[u].c0 = c;
+            const int want = (int)((long)n * (u + 1) / nt);
+            while (c < s->grid.ncell && (u == nt - 1 || s->cell_start[c + 1] <= want))
+                c++;
+            s->parts[u].c1 = c;
         }
     }
+    if (nt > 1)
+        vt_sim_sync(s, t);
+    cell_fill(s, P, i0, i1);
     if (build_sync(s, t, nt))
         return VT_ENOMEM;
     /* 2. Candidates of the own cells, as pairs counted by row. */

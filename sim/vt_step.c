@@ -72,6 +72,7 @@ void vt_sim_parts_free(vt_sim *s)
         free(P->cand_i);
         free(P->cand_j);
         free(P->rowpos);
+        free(P->cellpos);
     }
     free(s->parts);
     s->parts = NULL;
