@@ -237,9 +237,9 @@ int vt_sim_list_reserve(vt_sim_list *l, int need);
  * displacements since the last build. */
 int vt_sim_neighbor_needs_rebuild(const vt_sim *s, double disp_diag2);
 /* Threads for a run of n disks (vt_sim_params.threads, 0: from VT_SIM_THREADS_AUTO_N disks on,
- * where a second thread pays, the cores that are not busy by the load average; at least
- * VT_SIM_PART_MIN disks a thread; one with the scalar kernel), and the cores this process may
- * use. */
+ * where a second thread may pay, every core this process may use, the team then timing itself
+ * against one thread; at least VT_SIM_PART_MIN disks a thread; one with the scalar kernel), and
+ * the cores this process may use. */
 #define VT_SIM_THREADS_AUTO_N 1000
 #define VT_SIM_PART_MIN 64
 int vt_sim_threads_for(const vt_sim_params *p, int n, int use_avx2);

@@ -118,10 +118,9 @@ static const vt_sim_option table[] = {
      .role = VT_SIM_OPT_RECORDING, .flags = VT_SIM_OPT_NO_LIST},
     {.name = "threads", .json_key = NULL, .type = VT_SIM_OPT_INT, .offset = F(threads), .lo = 0,
      .hi = 1024, .def = 0, .def_text = "0: automatic", .meta = "N",
-     .help = "threads for this one run: 0 = the cores the load average leaves free, for piles of "
-             "1000 disks or more (one below, where a second thread does not pay); a team that "
-             "times itself slower than one thread runs on one; the results are the same bytes "
-             "for every count",
+     .help = "threads for this one run: 0 = every core for piles of 1000 disks or more (one "
+             "below, where a second thread does not pay); a team that times itself slower than "
+             "one thread runs on one; the results are the same bytes for every count",
      .role = VT_SIM_OPT_ENGINE, .flags = VT_SIM_OPT_NO_LIST, .sweep_value = 1},
     {.name = "checkpoint-every", .json_key = NULL, .type = VT_SIM_OPT_INT,
      .offset = F(checkpoint_every), .lo = 0, .hi = 100000000, .def = 50, .meta = "C",

@@ -45,14 +45,11 @@ int vt_sim_threads_for(const vt_sim_params *p, int n, int use_avx2)
     if (t == 0 && n < VT_SIM_THREADS_AUTO_N) {
         t = 1;
     } else if (t == 0) {
-        /* The cores not already busy (1-minute load average): threads that meet at barriers
-         * several times a step run far slower than one when a partner waits for a core. */
-        const int cores = vt_sim_cores();
-        double load = 0;
-        t = cores;
-        if (getloadavg(&load, 1) == 1 && load > 0)
-            t = (int)((double)cores - load + 0.5);
-        t = t < 1 ? 1 : (t > cores ? cores : t);
+        /* Every core: whether the team pays on this machine now (cores far apart, or busy with
+         * other work, where a partner waits for a core) the team finds out by timing itself
+         * against one thread (team_step). The load average cannot tell: it counts this
+         * program's own last run as load for a minute after it ended. */
+        t = vt_sim_cores();
     }
     /* At least VT_SIM_PART_MIN disks a part; the scalar kernel runs on one thread. */
     const int most = n / VT_SIM_PART_MIN > 1 ? n / VT_SIM_PART_MIN : 1;
