@@ -150,10 +150,9 @@ static grid grid_layout(const vt_sim *s, double ymin, double ymax)
  * sorted disks cell_start[c] .. cell_start[c + 1] − 1, with wrapped x, y and radius in
  * cell_xya. A team sorts in three passes, each thread on the disks of its part (its cells are
  * mostly its own in a box of strips, so few lines move between the cores; one thread alone takes
- * all disks, whatever the parts): 1. each disk's cell
- * and the part's count per cell; 2. (thread 0) the cell starts, and in each cell the slots of
- * part 0's disks, then part 1's, ...: the order of the disk indices; 3. the part's disks into
- * their slots. */
+ * all disks, whatever the parts): 1. each disk's cell and the part's count per cell; 2. (thread
+ * 0) the cell starts, and in each cell the slots of part 0's disks, then part 1's, ...: the
+ * order of the disk indices; 3. the part's disks into their slots. */
 static void cell_count(vt_sim *s, const grid *g, vt_sim_part *P, int i0, int i1)
 {
     const double *restrict x = s->x, *restrict y = s->y;
@@ -418,20 +417,20 @@ static int build_sync(vt_sim *s, int t, int nt)
     return atomic_load(&s->build_fail) != 0;
 }
 
-vt_status vt_sim_neighbor_build_team(vt_sim *s, int t, int nt, const double yr[2], vt_err *err)
+/* Phase 1 of the build, by thread t of nt: the cell grid for heights yr, the disks sorted into
+ * cells (cell_count, cell_starts, cell_fill), and each thread's cells (about equal in disks).
+ * Returns 1 when a thread ran out of memory. */
+static int build_cells(vt_sim *s, int t, int nt, const double yr[2], vt_err *err)
 {
     vt_sim_part *P = &s->parts[t];
     const int n = s->n;
-    /* 1. The cell grid; the disks sorted into cells (three passes, see cell_count); the cells of each
-     * thread (about equal in disks). */
-    VT_PROF_PHASE(VT_PROF_BUILD_GRID);
     if (t == 0) {
         s->grid = grid_layout(s, yr[0], yr[1]);
         if (grow_int(&s->cell_start, s->grid.ncell + 2, &s->cell_cap))
             build_fail(s, err, "the cell grid");
     }
     if (build_sync(s, t, nt))
-        return VT_ENOMEM;
+        return 1;
     /* The disks this thread sorts: its part's, or all when it builds alone. */
     const int i0 = nt > 1 ? P->d0 : 0, i1 = nt > 1 ? P->d1 : n;
     if (grow_int(&P->cellpos, s->grid.ncell + 2, &P->cellpos_cap))
@@ -439,7 +438,7 @@ vt_status vt_sim_neighbor_build_team(vt_sim *s, int t, int nt, const double yr[2
     else
         cell_count(s, &s->grid, P, i0, i1);
     if (build_sync(s, t, nt))
-        return VT_ENOMEM;
+        return 1;
     if (t == 0) {
         cell_starts(s, &s->grid, nt);
         int c = 0;
@@ -454,7 +453,16 @@ vt_status vt_sim_neighbor_build_team(vt_sim *s, int t, int nt, const double yr[2
     if (nt > 1)
         vt_sim_sync(s, t);
     cell_fill(s, P, i0, i1);
-    if (build_sync(s, t, nt))
+    return build_sync(s, t, nt);
+}
+
+vt_status vt_sim_neighbor_build_team(vt_sim *s, int t, int nt, const double yr[2], vt_err *err)
+{
+    vt_sim_part *P = &s->parts[t];
+    const int n = s->n;
+    /* 1. The cell grid, the disks sorted into cells, the cells of each thread. */
+    VT_PROF_PHASE(VT_PROF_BUILD_GRID);
+    if (build_cells(s, t, nt, yr, err))
         return VT_ENOMEM;
     /* 2. Candidates of the own cells, as pairs counted by row. */
     VT_PROF_PHASE(VT_PROF_BUILD_CAND);
