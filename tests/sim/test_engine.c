@@ -186,16 +186,24 @@ static void determinism(void)
     vt_sim_free(b);
 }
 
-/* Pairs examined per disk per list build, in a box of the given width. */
-static double candidates_per_disk(double width)
+/* An engine with the default parameters but H layers in a box of the given width. */
+static vt_sim *create_box(int H, double width)
 {
     vt_sim_params p;
     vt_sim_params_default(&p);
-    p.H = 6;
+    p.H = H;
     p.width = width;
-    vt_sim *s;
+    vt_sim *s = NULL;
     vt_err err = {0};
     REQUIRE(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    return s;
+}
+
+/* Pairs examined per disk per list build, in a box of the given width. */
+static double candidates_per_disk(double width)
+{
+    vt_sim *s = create_box(6, width);
+    vt_err err = {0};
     vt_sim_set_drive(s, 1);
     for (int k = 0; k < 3000; k++)
         REQUIRE(vt_sim_step(s, &err) == VT_OK, "%s", err.msg);
@@ -211,13 +219,7 @@ static double candidates_per_disk(double width)
  * index ranges are side by side, vt_setup.c). */
 static void initial_column(double width)
 {
-    vt_sim_params p;
-    vt_sim_params_default(&p);
-    p.H = 12;
-    p.width = width;
-    vt_sim *s;
-    vt_err err = {0};
-    REQUIRE(vt_sim_create(&s, &p, &err) == VT_OK, "%s", err.msg);
+    vt_sim *s = create_box(12, width);
     const int n = s->n;
     const int strips = width >= 8 ? (int)(width / 4) : 1;
     long overlaps = 0, outside = 0, wrong_strip = 0;
