@@ -44,6 +44,20 @@ def first_checkpoint(d, p):
         time.sleep(0.001)
 
 
+def driven_length(d, opts):
+    """Seconds from the first checkpoint (settling over) to the end of one run like the killed
+    ones: the delays below are fractions of it, so each signal lands inside the drive."""
+    p = subprocess.Popen([vtube, "run", "-o", d, "-q", "--checkpoint-every", "3"] + opts,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    first_checkpoint(d, p)
+    t0 = time.time()
+    p.wait()
+    if p.returncode != 0:
+        print("unexpected exit %d of the timing run" % p.returncode)
+        sys.exit(1)
+    return time.time() - t0
+
+
 def killed_then_resumed(name, opts, sig, delay, outputs, ref):
     d = os.path.join(work, name)
     p = subprocess.Popen([vtube, "run", "-o", d, "-q", "--checkpoint-every", "3"] + opts,
@@ -52,8 +66,12 @@ def killed_then_resumed(name, opts, sig, delay, outputs, ref):
     time.sleep(delay)
     p.send_signal(sig)
     err = p.communicate()[1]
-    if p.returncode == 0:
-        print("  %s: finished before the signal (delay %.2f s): nothing to resume" % (name, delay))
+    if p.returncode == 0 or os.path.exists(os.path.join(d, "run.json")):
+        # The signal came after the run had written its end (run.json is its last file): a
+        # complete run, however the process then exited; nothing to resume.
+        print("  %s: finished before the signal (delay %.2f s, exit %d): nothing to resume"
+              % (name, delay, p.returncode))
+        a = run(["analyze", d, "-q"])
     else:
         check(not os.path.exists(os.path.join(d, "run.json")), "%s: run.json after a kill" % name)
         if sig != signal.SIGKILL:
@@ -89,9 +107,7 @@ plans = [("frames", ["--H", "28", "--cycles", "120", "--frames-per-cycle", "8"],
 for name, opts, outputs in plans:
     ref = os.path.join(work, name + "_ref")
     run(["run", "-o", ref, "-q"] + opts)
-    t0 = time.time()
-    run(["run", "-o", os.path.join(work, name + "_timing"), "-q"] + opts)
-    length = time.time() - t0
+    length = driven_length(os.path.join(work, name + "_timing"), opts)
     for k, (sig, frac) in enumerate([(signal.SIGKILL, 0.25), (signal.SIGKILL, 0.6),
                                      (signal.SIGINT, 0.45), (signal.SIGTERM, 0.8)]):
         killed_then_resumed("%s_kill%d" % (name, k), opts, sig, frac * length, outputs, ref)
