@@ -37,9 +37,10 @@ def wait_for_checkpoints(pattern, timeout=60):
 sw = os.path.join(work, "sw")
 p = subprocess.Popen([vtube, "sweep", "-o", sw, "-q", "-j", "2"] + grid,
                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-# The sweep's runs checkpoint after settling and every 50 cycles: kill after the 50-cycle one.
-ok = wait_for_checkpoints(os.path.join(sw, "runs", ".tmp-*", "series.csv"))
-time.sleep(0.5)
+# The sweep's runs checkpoint after settling and every 50 cycles: kill soon after the first one,
+# well before a run can end (150 cycles take ~0.5 s here), however fast the machine.
+ok = wait_for_checkpoints(os.path.join(sw, "runs", ".tmp-*", "checkpoint.vtc"))
+time.sleep(0.1)
 p.send_signal(signal.SIGKILL)
 p.wait()
 left = glob.glob(os.path.join(sw, "runs", ".tmp-*", "checkpoint.vtc"))
@@ -64,8 +65,8 @@ subprocess.run([vtube, "sweep", "--emit-tasks", tl, "-q"] + grid, check=True)
 cl = os.path.join(work, "cl")
 p = subprocess.Popen([vtube, "sweep", "--task", "2", "--tasks", tl, "-o", cl, "-q"],
                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-ok = wait_for_checkpoints(os.path.join(cl, "runs", ".task-*", "series.csv"))
-time.sleep(0.5)
+ok = wait_for_checkpoints(os.path.join(cl, "runs", ".task-*", "checkpoint.vtc"))
+time.sleep(0.1)
 p.send_signal(signal.SIGKILL)
 p.wait()
 check(ok and glob.glob(os.path.join(cl, "runs", ".task-*", "checkpoint.vtc")),
