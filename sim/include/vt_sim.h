@@ -48,11 +48,11 @@ typedef struct vt_sim_params {
                                on SIGINT/SIGTERM and at the end); the results do not depend on it */
     int scalar_kernel;      /* 1: never use the AVX2 force kernel (0: use it when the CPU has
                                AVX2); both give the same bytes, a test compares them */
-    int threads;            /* threads for this one run: 0 = automatic: for piles of 1000 disks
-                               or more the cores that are not busy (by the load average), one
-                               below (where a second thread does not pay); the results are the
-                               same bytes for every count. Sweeps, which run runs side by side,
-                               set 1 (0) */
+    int threads;            /* threads for this one run: 0 = automatic: every core for piles of
+                               1000 disks or more (the team then times itself against one
+                               thread and takes the faster), one below (where a second thread
+                               does not pay); the results are the same bytes for every count.
+                               Sweeps, which run runs side by side, set 1 (0) */
 } vt_sim_params;
 
 void vt_sim_params_default(vt_sim_params *p);
