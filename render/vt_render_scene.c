@@ -55,7 +55,10 @@ static int in_range(double v)
 }
 
 /* The header values the drawing uses, read from a file: finite, in range, layers below n (the
- * legend walks the layers, so an absurd index would make it walk for ever). */
+ * legend walks the layers, so an absurd index would make it walk for ever), and a box at least a
+ * disk wide (the scale keeps the cell at least 2 pixels wide, so a box of 1e-304 cm drew its
+ * disks 1e302 pixels across, and cairo_arc ran for ever; no run writes one: vtube run needs
+ * more than 4.2 radii). */
 static vt_status check_header(const vt_frames_header *h, vt_err *err)
 {
     if (h->n == 0)
@@ -66,16 +69,23 @@ static vt_status check_header(const vt_frames_header *h, vt_err *err)
                           "the frames' header holds an impossible width %g, frequency %g, "
                           "Gamma %g or amplitude %g",
                           h->width, h->freq, h->gamma, h->amplitude);
+    double rmax = 0;
     for (uint32_t i = 0; i < h->n; i++) {
         if (!(h->radius[i] > 0) || !in_range(h->radius[i]))
             return vt_err_set(err, VT_EFORMAT, "the frames' header gives disk %u radius %g", i,
                               h->radius[i]);
+        rmax = h->radius[i] > rmax ? h->radius[i] : rmax;
         if (h->layer && h->layer[i] >= h->n)
             return vt_err_set(err, VT_EFORMAT,
                               "the frames' header puts disk %u in layer %u, but there are only "
                               "%u disks",
                               i, h->layer[i], h->n);
     }
+    if (h->width < 2 * rmax)
+        return vt_err_set(err, VT_EFORMAT,
+                          "the frames' header gives a box %g cm wide, narrower than its largest "
+                          "disk (diameter %g cm): each disk would overlap its own periodic image",
+                          h->width, 2 * rmax);
     return VT_OK;
 }
 

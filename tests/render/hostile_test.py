@@ -7,7 +7,10 @@ issue 11's fuzzing finds:
   - a layer index 0xFFFFFFFE in the header: the legend walked 2^32 layers;
   - a velocity beyond FLT_MAX with --color speed: the colour scale became infinite and the
     legend's tick loop never ended;
-  - non-finite positions, radii and widths.
+  - non-finite positions, radii and widths;
+and of later CI fuzzing:
+  - a box 1e-304 cm wide: the 2-pixel floor of the cell's width scaled its disks to 1e302
+    pixels, and cairo_arc ran for minutes.
 
 usage: hostile_test.py VTUBE SYNTH WORKDIR"""
 import copy
@@ -133,6 +136,21 @@ expect_refusal(variant("radius", edit_header=lambda h: h["radius"].__setitem__(0
                [], ["radius inf"], "radius")
 expect_refusal(variant("width", edit_header=lambda h: h.__setitem__("width", -1.0)), [],
                ["width -1"], "width")
+
+
+def in_view(fr):
+    """Every disk at x = 0 and on the lab frame's lower edge (1.5 largest radii below the
+    plate), so that the disks the narrow box scales up cross the picture."""
+    below = 1.5 * max(H["radius"])
+    for f in fr:
+        f["x"] = [0.0] * len(f["x"])
+        f["y"] = [f["plate_y"] - below] * len(f["y"])
+    return fr
+
+
+expect_refusal(variant("narrow", edit_header=lambda h: h.__setitem__("width", 3.6e-304),
+                       edit_frames=in_view), [],
+               ["3.6e-304 cm wide", "narrower than its largest disk"], "narrow")
 
 if failures:
     sys.exit(1)
