@@ -8,4 +8,9 @@ target_link_libraries(vtsim PUBLIC vtcore GSL::gsl PkgConfig::JANSSON Threads::T
 # The AVX2 build of the per-disk passes (used only when the CPU has AVX2; no FMA).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/vt_integrate_avx2.c PROPERTIES COMPILE_OPTIONS -mavx2)
+  # The baseline build of the same passes: GCC notes that 32-byte vectors are passed differently
+  # since GCC 4.6; the helpers are always inlined, so no such call exists.
+  if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/vt_integrate.c PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+  endif()
 endif()
