@@ -473,7 +473,7 @@ static inline int pair_force(vt_sim *s, const law_consts *L, int i, int k, doubl
         return 1;
     }
     double ox = dx - L->dt * hvx, oy = dy - L->dt * hvy;
-    double ov_prev = nb->sum[k] - sqrt(ox * ox + oy * oy);
+    double ov_prev = (ai + aj) - sqrt(ox * ox + oy * oy);
     /* Copies, so that g and the history stay in registers on the common path. */
     const vt_sim_contact_geom ge = {.overlap = g.overlap, .vn = g.vn, .me = g.me};
     vt_sim_hist *hk = &nb->hist[k];

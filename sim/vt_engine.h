@@ -32,7 +32,6 @@ typedef struct vt_sim_list {
     unsigned char *active; /* overlap was positive at the end of the last step */
     double *shift;         /* periodic image: the separation is x_i − x_j − shift */
     double *sum2;          /* (a_i + a_j)², cm² */
-    double *sum;           /* a_i + a_j, cm */
     double *me;            /* effective mass m_i m_j / (m_i + m_j), g */
     vt_sim_hist *hist;     /* contact history */
     int cap;               /* entries allocated (the arrays hold 4 more, see VT_SIM_LIST_PAD) */

@@ -160,14 +160,14 @@ static vt_status load_list(vt_sim *s, vt_le_reader *r, int *has_list, vt_err *er
             L->j[e] = (int)j;
             L->shift[e] = shift;
             L->active[e] = (unsigned char)act;
-            L->sum[e] = s->a[i] + s->a[j];
-            L->sum2[e] = L->sum[e] * L->sum[e];
+            const double sum = s->a[i] + s->a[j];
+            L->sum2[e] = sum * sum;
             L->me[e] = s->m[i] * s->m[j] / (s->m[i] + s->m[j]);
         }
     for (int e = (int)entries; e < (int)entries + VT_SIM_LIST_PAD; e++) {
         L->i[e] = L->j[e] = 0;
         L->active[e] = 0;
-        L->shift[e] = L->sum2[e] = L->sum[e] = L->me[e] = 0;
+        L->shift[e] = L->sum2[e] = L->me[e] = 0;
         L->hist[e] = (vt_sim_hist){0};
     }
     /* The threads' shares follow the list (no result depends on them). */

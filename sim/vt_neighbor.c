@@ -86,7 +86,7 @@ void vt_sim_list_free(vt_sim_list *l)
     free(l->i);
     free(l->j);
     free(l->active);
-    double **d[] = {&l->shift, &l->sum2, &l->sum, &l->me};
+    double **d[] = {&l->shift, &l->sum2, &l->me};
     for (size_t k = 0; k < sizeof d / sizeof d[0]; k++)
         free(*d[k]);
     free(l->hist);
@@ -104,7 +104,7 @@ int vt_sim_list_reserve(vt_sim_list *l, int need)
     size_t un = (size_t)nc + VT_SIM_LIST_PAD;
     if (renew((void **)&l->j, un, sizeof *l->j) || renew((void **)&l->i, un, sizeof *l->i) ||
         renew((void **)&l->active, un, 1) || renew((void **)&l->shift, un, sizeof(double)) ||
-        renew((void **)&l->sum2, un, sizeof(double)) || renew((void **)&l->sum, un, sizeof(double)) ||
+        renew((void **)&l->sum2, un, sizeof(double)) ||
         renew((void **)&l->me, un, sizeof(double)) || renew((void **)&l->hist, un, sizeof *l->hist))
         return -1;
     l->cap = nc;
@@ -368,7 +368,6 @@ static void list_inherit(const vt_sim *s, vt_sim_list *L, const vt_sim_list *O, 
             const int j = L->j[e];
             L->i[e] = i;
             const double sum = a[i] + a[j];
-            L->sum[e] = sum;
             L->sum2[e] = sum * sum;
             while (b < b1 && O->j[b] < j)
                 b++;
@@ -396,7 +395,7 @@ static void list_pad(vt_sim_list *L, int count)
     for (int e = count; e < count + VT_SIM_LIST_PAD; e++) {
         L->i[e] = L->j[e] = 0;
         L->active[e] = 0;
-        L->shift[e] = L->sum2[e] = L->sum[e] = L->me[e] = 0;
+        L->shift[e] = L->sum2[e] = L->me[e] = 0;
         L->hist[e] = (vt_sim_hist){0};
     }
 }

@@ -31,7 +31,7 @@ static double energy(const vt_sim *s)
         for (int k = s->nb.start[i]; k < s->nb.start[i + 1]; k++) {
             int j = s->nb.j[k];
             double dx = s->x[i] - s->x[j] - s->nb.shift[k], dy = s->y[i] - s->y[j];
-            double ov = s->nb.sum[k] - sqrt(dx * dx + dy * dy);
+            double ov = (s->a[i] + s->a[j]) - sqrt(dx * dx + dy * dy);
             if (ov > 0)
                 e += 0.5 * s->kn * ov * ov + shear_energy(s, &s->nb.hist[k]);
         }

@@ -90,7 +90,6 @@ static const char *lists_differ(const vt_sim *a, const vt_sim *b)
         return "partners";
     if (bytes_differ(la->shift, lb->shift, ne * sizeof(double)) ||
         bytes_differ(la->sum2, lb->sum2, ne * sizeof(double)) ||
-        bytes_differ(la->sum, lb->sum, ne * sizeof(double)) ||
         bytes_differ(la->me, lb->me, ne * sizeof(double)))
         return "pair constants";
     if (bytes_differ(la->active, lb->active, ne) ||
@@ -158,7 +157,7 @@ static int phased_step(const kcase *kc, vt_sim *a, vt_sim *b, long step, coverag
     for (int c = 0; c < m; c++) {
         const int k = tc->k[c], i = tc->i[c], j = tc->j[c];
         const double dx = a->x[i] - a->x[j] - a->nb.shift[k], dy = a->y[i] - a->y[j];
-        want_on[c] = a->nb.active[k] && a->nb.sum[k] - sqrt(dx * dx + dy * dy) > 0;
+        want_on[c] = a->nb.active[k] && (a->a[i] + a->a[j]) - sqrt(dx * dx + dy * dy) > 0;
     }
     vt_sim_kernel_avx2_ongoing(a, P);
     const int cb = vt_sim_pair_forces_scalar(b);
