@@ -210,18 +210,19 @@ static void cell_fill(vt_sim *s, vt_sim_part *P, int i0, int i1)
  * range and the next column's three are one range; and the threads' cells (equal counts of
  * disks, in cell order) are columns side by side, as their parts are in a box filled in strips
  * (vt_setup.c): the pairs a thread finds mostly belong to its own rows. *own_end: where the
- * own-cell range ends. Returns the number of other ranges in r. */
-static int stencil_ranges(const grid *g, const int *cstart, int cx, int cy, int *own_end,
-                          int r[1][2])
+ * own-cell range ends; next: the next column's range (empty in a grid one cell wide). */
+static void stencil_ranges(const grid *g, const int *cstart, int cx, int cy, int *own_end,
+                           int next[2])
 {
     const int ncy = g->ncy, c = cx * ncy + cy;
     *own_end = cstart[c + (cy + 1 < ncy ? 2 : 1)];
-    if (g->ncx == 1)
-        return 0;
+    if (g->ncx == 1) {
+        next[0] = next[1] = 0;
+        return;
+    }
     const int col = (cx + 1 == g->ncx ? 0 : cx + 1) * ncy;
-    r[0][0] = cstart[col + (cy > 0 ? cy - 1 : 0)];
-    r[0][1] = cstart[col + (cy + 1 < ncy ? cy + 2 : ncy)];
-    return 1;
+    next[0] = cstart[col + (cy > 0 ? cy - 1 : 0)];
+    next[1] = cstart[col + (cy + 1 < ncy ? cy + 2 : ncy)];
 }
 
 /* Candidates among the sorted disks v0 .. v1 − 1 for disk p at (xp, yp) with reach ap − a_v,
@@ -264,8 +265,8 @@ static int find_candidates(const vt_sim *s, const grid *g, vt_sim_part *P, int c
         if (cstart[c + 1] == cstart[c])
             continue;
         const int cx = c / g->ncy, cy = c - cx * g->ncy;
-        int r[1][2], own_end;
-        const int nr = stencil_ranges(g, cstart, cx, cy, &own_end, r);
+        int next[2], own_end;
+        stencil_ranges(g, cstart, cx, cy, &own_end, next);
         for (int u = cstart[c]; u < cstart[c + 1]; u++) {
             /* Room for u against every disk (and 4 lanes), so the tests need no branch. */
             if (count + n + pad > P->cand_cap) {
@@ -283,12 +284,11 @@ static int find_candidates(const vt_sim *s, const grid *g, vt_sim_part *P, int c
                 count += test_range(s, sx, sy, sa, cdisk, u + 1, own_end, xp, yp, ap, p,
                                     ti + count, tj + count);
             }
-            for (int q = 0; q < nr; q++)
-                if (r[q][1] > r[q][0]) {
-                    tested += r[q][1] - r[q][0];
-                    count += test_range(s, sx, sy, sa, cdisk, r[q][0], r[q][1], xp, yp, ap, p,
-                                        ti + count, tj + count);
-                }
+            if (next[1] > next[0]) {
+                tested += next[1] - next[0];
+                count += test_range(s, sx, sy, sa, cdisk, next[0], next[1], xp, yp, ap, p,
+                                    ti + count, tj + count);
+            }
         }
     }
     P->tested = tested;

@@ -71,7 +71,7 @@ def killed_then_resumed(name, opts, sig, delay, outputs, ref):
         # complete run, however the process then exited; nothing to resume.
         print("  %s: finished before the signal (delay %.2f s, exit %d): nothing to resume"
               % (name, delay, p.returncode))
-        a = run(["analyze", d, "-q"])
+        run(["analyze", d, "-q"])
     else:
         check(not os.path.exists(os.path.join(d, "run.json")), "%s: run.json after a kill" % name)
         if sig != signal.SIGKILL:
