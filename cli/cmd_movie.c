@@ -1,5 +1,6 @@
 /* vtube movie: encode the frames of a run into a movie (in process: H.264 MP4, VP9 WebM or a
- * palette GIF, chosen by the output's extension). */
+ * palette GIF, chosen by the output's extension). Part of the program vtube-movie, which vtube
+ * runs for it (movie_main.c, helper_exec.c). */
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>

@@ -14,7 +14,7 @@ static const struct vt_cli_command commands[] = {
     {"run", vt_cmd_run, "simulate a vibrated pile and write run.json, series.csv, frames.vtf"},
     {"analyze", vt_cmd_analyze, "spectra, relaxation times, D(tau), Q of a run"},
     {"render", vt_cmd_render, "draw the frames of a run into PNG files"},
-    {"movie", vt_cmd_movie, "encode the frames of a run into a movie (MP4, WebM or GIF)"},
+    {"movie", vt_cmd_movie_helper, "encode the frames of a run into a movie (MP4, WebM or GIF)"},
     {"sweep", vt_cmd_sweep, "run and analyse a grid of any run options (H, gamma, freq, mu, ...) and seeds"},
     {"figure", vt_cmd_figure, "draw the paper's figures (and more) from a sweep"},
     {"imgdiff", vt_cmd_imgdiff, "compare two PNG images pixel by pixel"},

@@ -24,6 +24,7 @@ add_test(NAME symbols_prefix
                  "$<TARGET_FILE:vtanalysis>=^vt_an_"
                  "$<TARGET_FILE:vtsweep>=^vt_sweep_"
                  "$<TARGET_FILE:vtrender>=^vt_render_"
+                 "$<TARGET_FILE:vtrender_movie>=^vt_render_"
                  "$<TARGET_FILE:vtexport>=^vt_export_"
                  "$<TARGET_FILE:vtfig>=^vt_fig_")
 set_tests_properties(symbols_prefix PROPERTIES LABELS "unit")

@@ -18,3 +18,12 @@ set_tests_properties(figure_list figure_resume figure_errors figure_bytes
                      figure_regime figure_bifurcation figure_sensitivity figure_image_fig1
                      PROPERTIES
                      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+# `vtube movie` through the helper vtube-movie, installed and in the build tree.
+add_test(NAME cli.movie_helper
+         COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_helper.py ${CMAKE_COMMAND}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/helper_work)
+set_tests_properties(cli.movie_helper PROPERTIES LABELS "cli;movie" TIMEOUT 120)
+if(VT_SANITIZE)
+  set_property(TEST cli.movie_helper APPEND PROPERTY ENVIRONMENT
+               "LSAN_OPTIONS=suppressions=${VT_TEST_SOURCE_DIR}/render/lsan.supp")
+endif()
