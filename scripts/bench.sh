@@ -2,8 +2,10 @@
 # Benchmarks: prints figures, asserts nothing. Run on an otherwise idle machine.
 #   engine    particle-steps per second (settling + driving, the speed run.json reports) of
 #             the H = 12 and H = 28 tubes (Gamma = 2, f = 10, settling + 20 + 200 cycles) and of
-#             wide boxes (H = 12, width 16 and 64, settling + 5 + 20 cycles; width 64 also with
-#             --threads 2), best of REPEATS runs
+#             boxes of width 1, 16 and 64 at H = 12 (settling + 5 + 20 cycles; width 64 also with
+#             --threads 2), best of REPEATS runs; then the cost per particle-step of width 64 (and
+#             16) over width 1 at that same run length (settling is a larger share of a short run
+#             and dearer a step, so only runs of one length compare)
 #   threads   the width-64 box on 1 and on 2 threads, run alternately (the machine's speed drifts
 #             over minutes on a shared host, so the two are timed under the same conditions):
 #             best of REPEATS each and the ratio of the bests, and the median of the pairs' ratios
@@ -13,7 +15,7 @@
 # Usage: scripts/bench.sh [engine|threads|analysis|render|figures ...]   (default: all)
 # Environment: BUILD_DIR (build), REPEATS (3), BASE (another vtube binary, e.g. a build of an
 #   older commit: the engine part then runs both, alternating, and prints the speed ratio),
-#   CASES (engine cases to run, default "H12 H28 W16 W64 W64T2").
+#   CASES (engine cases to run, default "H12 H28 W1 W16 W64 W64T2").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
@@ -36,6 +38,7 @@ trap 'rm -rf "$tmp"' EXIT
 declare -A case_args=(
   [H12]="--H 12 --shear truncate"
   [H28]="--H 28 --shear truncate"
+  [W1]="--H 12 --width 1 --transient 5 --cycles 20 --shear truncate"
   [W16]="--H 12 --width 16 --transient 5 --cycles 20 --shear truncate"
   [W64]="--H 12 --width 64 --transient 5 --cycles 20 --threads 1 --shear truncate"
   [W64T2]="--H 12 --width 64 --transient 5 --cycles 20 --threads 2 --shear truncate"
@@ -58,7 +61,8 @@ run_once() {
 
 bench_engine() {
   local cases
-  read -r -a cases <<< "${CASES:-H12 H28 W16 W64 W64T2}"
+  read -r -a cases <<< "${CASES:-H12 H28 W1 W16 W64 W64T2}"
+  declare -A rate=()
   echo "== engine: best of $REPEATS, load average $(cut -d' ' -f1-3 /proc/loadavg) before"
   echo "   (steps = settling + driven; wall = the whole run inside the process: settling, driving,"
   echo "   series.csv, not the process start)"
@@ -85,6 +89,14 @@ bench_engine() {
     else
       awk -v c="$name" -v n="$n" -v s="$steps" -v w="$best" 'BEGIN {
         printf "%-6s %5d %8d %10.3f %12.3g\n", c, n, s, w, n * s / w }'
+    fi
+    rate[$name]=$(awk -v n="$n" -v s="$steps" -v w="$best" 'BEGIN { printf "%.6g", n * s / w }')
+  done
+  local wide
+  for wide in W16 W64; do
+    if [ -n "${rate[W1]:-}" ] && [ -n "${rate[$wide]:-}" ]; then
+      awk -v c="$wide" -v a="${rate[W1]}" -v b="${rate[$wide]}" 'BEGIN {
+        printf "%s per particle-step: %.2fx width 1 (the same run length; target <= 1.2 for W64)\n", c, a / b }'
     fi
   done
   echo "   load average $(cut -d' ' -f1-3 /proc/loadavg) after"
