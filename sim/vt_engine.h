@@ -65,6 +65,11 @@ typedef struct vt_sim_touch {
                                begins or ends (force and step average, vt_sim_pair_edge) */
     unsigned char *edge_on; /* 1: that edge contributes */
     int *cross;             /* touches whose partner belongs to a later part, in order */
+    double *xterm;          /* [8 per cross touch that contributes] what its partner takes,
+                               (vf, vg), packed in cross order so that the partner's thread
+                               reads a few contiguous lines instead of one or two a touch */
+    int *xj;                /* the partner of each packed term */
+    int nxterm;
     int *edges;             /* touches that are not ongoing contacts, in order */
     int nedge;
     int cap;
@@ -306,8 +311,11 @@ int vt_sim_kernel_avx2_select(vt_sim *s, vt_sim_part *P);
  * out, and the new history in the list. The others (contacts that begin or end) are left to
  * vt_sim_part_edges, their history untouched. */
 void vt_sim_kernel_avx2_ongoing(vt_sim *s, vt_sim_part *P);
+/* What the partners of the part's cross touches (P->touch.cross) take from their totals, packed
+ * in cross order into xterm and xj (the contributing ones only). */
+void vt_sim_kernel_avx2_cross_terms(const vt_sim *s, vt_sim_part *P);
 /* The force totals of part `part`'s disks (pair_forces_scalar's sums and order, lane by lane),
- * once every part has its touches, edges and cross list; returns the number of overlapping
+ * once every part has its touches, edges and packed cross terms; returns the number of overlapping
  * pairs among its ongoing touches. */
 int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_sim_part *parts, int part);
 /* vt_engine.c: list entry k (of row i) through the scalar law, as vt_sim_part_edges does for

@@ -35,9 +35,11 @@ static void touch_clear(vt_sim_touch *t)
     free(t->edge_on);
     free(t->cross);
     free(t->edges);
+    free(t->xterm);
+    free(t->xj);
     t->ongoing = t->edge_on = NULL;
-    t->out = t->edge = NULL;
-    t->cross = t->edges = NULL;
+    t->out = t->edge = t->xterm = NULL;
+    t->cross = t->edges = t->xj = NULL;
     t->cap = 0;
 }
 
@@ -56,12 +58,13 @@ int vt_sim_kernel_touch_reserve(vt_sim_touch *t, int entries)
     /* 4 lanes of slack: the selection stores 4 at a time, the law runs over whole groups. */
     size_t un = (size_t)nc + VT_SIM_LIST_PAD;
     touch_clear(t);
-    int **ip[] = {&t->k, &t->i, &t->j, &t->act, &t->cross, &t->edges};
+    int **ip[] = {&t->k, &t->i, &t->j, &t->act, &t->cross, &t->edges, &t->xj};
     for (size_t q = 0; q < sizeof ip / sizeof ip[0]; q++)
         if (!(*ip[q] = vt_sim_alloc(un, sizeof(int))))
             return -1;
     if (!(t->ongoing = vt_sim_alloc(un, 1)) || !(t->out = vt_sim_alloc(4 * un, sizeof(double))) ||
-        !(t->edge = vt_sim_alloc(8 * un, sizeof(double))) || !(t->edge_on = vt_sim_alloc(un, 1)))
+        !(t->edge = vt_sim_alloc(8 * un, sizeof(double))) || !(t->edge_on = vt_sim_alloc(un, 1)) ||
+        !(t->xterm = vt_sim_alloc(8 * un, sizeof(double))))
         return -1;
     t->cap = nc;
     return 0;
@@ -466,6 +469,27 @@ __attribute__((target("avx2"))) static inline void partner_terms(const vt_sim *s
     }
 }
 
+/* Run by the part's own thread at the end of its touches, while their results are in its
+ * cache: the partner's thread then reads 72 contiguous bytes a term, where it read the touch
+ * arrays at scattered places (on a VM whose cores are far apart each line costs ~0.2 µs). */
+__attribute__((target("avx2"))) void vt_sim_kernel_avx2_cross_terms(const vt_sim *s,
+                                                                    vt_sim_part *P)
+{
+    vt_sim_touch *t = &P->touch;
+    int nx = 0;
+    for (int q = 0; q < P->ncross; q++) {
+        const int c = t->cross[q];
+        if (!t->ongoing[c] && !t->edge_on[c])
+            continue;
+        __m256d vf, vg;
+        partner_terms(s, t, c, &vf, &vg);
+        _mm256_storeu_pd(t->xterm + 8 * (size_t)nx, vf);
+        _mm256_storeu_pd(t->xterm + 8 * (size_t)nx + 4, vg);
+        t->xj[nx++] = t->j[c];
+    }
+    t->nxterm = nx;
+}
+
 /* pair_forces_scalar's sums for the disks of part t (parts[t].d0 .. d1 − 1), with each disk's
  * (fx, fy, tq) and (gx, gy, gt) as the first three lanes of a vector: lane by lane the same
  * additions in the same order (x − y is x + (−y) in IEEE arithmetic, so the torque lane may add
@@ -485,18 +509,17 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_s
     double *acc = s->acc;
     const double *a = s->a;
     acc_start(s, acc, d0, d1);
-    /* The pairs of earlier parts' rows with a partner here. */
+    /* The pairs of earlier parts' rows with a partner here, from their packed terms. */
     for (int u = 0; u < part; u++) {
         const vt_sim_touch *tu = &parts[u].touch;
-        for (int q = 0; q < parts[u].ncross; q++) {
-            const int c = tu->cross[q], j = tu->j[c];
-            if (j < d0 || j >= d1 || (!tu->ongoing[c] && !tu->edge_on[c]))
+        for (int q = 0; q < tu->nxterm; q++) {
+            const int j = tu->xj[q];
+            if (j < d0 || j >= d1)
                 continue;
-            __m256d vf, vg;
-            partner_terms(s, tu, c, &vf, &vg);
+            const double *x = tu->xterm + 8 * (size_t)q;
             double *aj_ = acc + 8 * (size_t)j;
-            _mm256_storeu_pd(aj_, _mm256_sub_pd(_mm256_loadu_pd(aj_), vf));
-            _mm256_storeu_pd(aj_ + 4, _mm256_sub_pd(_mm256_loadu_pd(aj_ + 4), vg));
+            _mm256_storeu_pd(aj_, _mm256_sub_pd(_mm256_loadu_pd(aj_), _mm256_loadu_pd(x)));
+            _mm256_storeu_pd(aj_ + 4, _mm256_sub_pd(_mm256_loadu_pd(aj_ + 4), _mm256_loadu_pd(x + 4)));
         }
     }
     const __m256d neg2 = _mm256_setr_pd(0.0, 0.0, -0.0, 0.0); /* negates lane 2 */
@@ -602,6 +625,12 @@ void vt_sim_kernel_avx2_pack(vt_sim *s, int d0, int d1)
     (void)s;
     (void)d0;
     (void)d1;
+}
+
+void vt_sim_kernel_avx2_cross_terms(const vt_sim *s, vt_sim_part *P)
+{
+    (void)s;
+    (void)P;
 }
 
 int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_sim_part *parts, int part)

@@ -262,6 +262,7 @@ static void phase_touches(step_job *J, int t)
     VT_PROF_PHASE(VT_PROF_EDGES);
     vt_sim_part_edges(s, P);
     cross_touches(s, P);
+    vt_sim_kernel_avx2_cross_terms(s, P);
 }
 
 /* 3. The totals of the part's disks, the plates, the second half-kick. */
