@@ -3,7 +3,7 @@
 #   engine    particle-steps per second (settling + driving, the speed run.json reports) of
 #             the H = 12 and H = 28 tubes (Gamma = 2, f = 10, settling + 20 + 200 cycles) and of
 #             boxes of width 1, 16 and 64 at H = 12 (settling + 5 + 20 cycles; width 64 also with
-#             --threads 2), best of REPEATS runs; then the cost per particle-step of width 64 (and
+#             --threads 2), best of REPEATS runs (width 1, ~40 ms: of 5 REPEATS); then the cost per particle-step of width 64 (and
 #             16) over width 1 at that same run length (settling is a larger share of a short run
 #             and dearer a step, so only runs of one length compare)
 #   threads   the width-64 box on 1 and on 2 threads, run alternately (the machine's speed drifts
@@ -73,8 +73,10 @@ bench_engine() {
   fi
   for name in "${cases[@]}"; do
     [ -n "${case_args[$name]:-}" ] || { echo "bench.sh: unknown case $name" >&2; exit 2; }
-    local best="" base_best="" n steps w
-    for _ in $(seq "$REPEATS"); do
+    local best="" base_best="" n steps w reps=$REPEATS
+    # W1 takes ~40 ms, where the machine's jitter is a few per cent: five times the repeats.
+    [ "$name" = W1 ] && reps=$((5 * REPEATS))
+    for _ in $(seq "$reps"); do
       # Alternate the two builds, so that both see the same load.
       read -r w n steps < <(run_once "$vtube" "$name")
       if [ -z "$best" ] || awk -v a="$w" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$w; fi
