@@ -518,8 +518,9 @@ __attribute__((target("avx2"))) int vt_sim_kernel_avx2_sum(vt_sim *s, const vt_s
                 continue;
             const double *x = tu->xterm + 8 * (size_t)q;
             double *aj_ = acc + 8 * (size_t)j;
-            _mm256_storeu_pd(aj_, _mm256_sub_pd(_mm256_loadu_pd(aj_), _mm256_loadu_pd(x)));
-            _mm256_storeu_pd(aj_ + 4, _mm256_sub_pd(_mm256_loadu_pd(aj_ + 4), _mm256_loadu_pd(x + 4)));
+            const __m256d vf = _mm256_loadu_pd(x), vg = _mm256_loadu_pd(x + 4);
+            _mm256_storeu_pd(aj_, _mm256_sub_pd(_mm256_loadu_pd(aj_), vf));
+            _mm256_storeu_pd(aj_ + 4, _mm256_sub_pd(_mm256_loadu_pd(aj_ + 4), vg));
         }
     }
     const __m256d neg2 = _mm256_setr_pd(0.0, 0.0, -0.0, 0.0); /* negates lane 2 */
