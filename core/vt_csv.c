@@ -137,21 +137,24 @@ static vt_status split_rows(vt_csv *c, size_t len, size_t lines, vt_err *err)
     return VT_OK;
 }
 
-vt_status vt_csv_parse(const char *name, const char *text, size_t len, vt_csv **out,
-                       vt_err *err)
+/* vt_csv_parse on text, a malloc'd buffer of len + 1 bytes that the table takes over (freed on
+ * failure too): a file read whole is not copied again. */
+static vt_status parse_owned(const char *name, char *text, size_t len, vt_csv **out,
+                             vt_err *err)
 {
     *out = NULL;
     vt_csv *c = calloc(1, sizeof *c);
-    if (!c)
+    if (!c) {
+        free(text);
         return vt_err_set(err, VT_ENOMEM, "out of memory");
+    }
+    c->text = text;
+    c->text[len] = '\0';
     c->name = strdup(name);
-    c->text = malloc(len + 1);
-    if (!c->name || !c->text) {
+    if (!c->name) {
         vt_csv_free(c);
         return vt_err_set(err, VT_ENOMEM, "%s: out of memory", name);
     }
-    memcpy(c->text, text, len);
-    c->text[len] = '\0';
     vt_status st = VT_OK;
     size_t lines = 0;
     if (len == 0)
@@ -168,6 +171,17 @@ vt_status vt_csv_parse(const char *name, const char *text, size_t len, vt_csv **
     return VT_OK;
 }
 
+vt_status vt_csv_parse(const char *name, const char *text, size_t len, vt_csv **out,
+                       vt_err *err)
+{
+    *out = NULL;
+    char *copy = malloc(len + 1);
+    if (!copy)
+        return vt_err_set(err, VT_ENOMEM, "%s: out of memory", name);
+    memcpy(copy, text, len);
+    return parse_owned(name, copy, len, out, err);
+}
+
 vt_status vt_csv_read(const char *path, vt_csv **out, vt_err *err)
 {
     *out = NULL;
@@ -176,9 +190,7 @@ vt_status vt_csv_read(const char *path, vt_csv **out, vt_err *err)
     vt_status st = vt_fs_read_all(path, VT_CSV_MAX_BYTES, &buf, &len, err);
     if (st)
         return st;
-    st = vt_csv_parse(path, buf, len, out, err);
-    free(buf);
-    return st;
+    return parse_owned(path, buf, len, out, err); /* buf: len + 1 bytes (vt_fs_read_all) */
 }
 
 size_t vt_csv_rows(const vt_csv *c)

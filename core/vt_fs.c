@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <ftw.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -128,6 +129,12 @@ vt_status vt_fs_read_all(const char *path, size_t max_bytes, char **out, size_t 
     if (!f)
         return vt_err_set(err, VT_EIO, "%s: cannot open: %s", path, strerror(errno));
     size_t cap = max_bytes < (1 << 16) ? max_bytes : (1 << 16), n = 0;
+    /* A regular file's size as the first guess (one byte more, so that the read which finds its
+     * end needs no room): growing by doubling from 64 KB copied a series.csv of 1.4 MB five
+     * times. A file that grows meanwhile still grows the buffer. */
+    struct stat sb;
+    if (fstat(fileno(f), &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_size > 0)
+        cap = (uintmax_t)sb.st_size < max_bytes ? (size_t)sb.st_size + 1 : max_bytes;
     char *buf = malloc(cap + 1);
     vt_status st = buf ? VT_OK : vt_err_set(err, VT_ENOMEM, "%s: out of memory", path);
     while (st == VT_OK) {
