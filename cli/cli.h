@@ -25,11 +25,9 @@ int vt_cmd_validate(int argc, char **argv);
 int vt_cmd_export(int argc, char **argv);
 int vt_cmd_resume(int argc, char **argv);
 int vt_cmd_extend(int argc, char **argv);
-/* `vtube movie` in vtube: runs vtube-movie, whose vt_cmd_movie does the work (helper_exec.c). */
+/* `vtube movie` in vtube: replaces this process with vtube-movie, whose vt_cmd_movie does the
+ * work (helper_exec.c); returns VT_EXIT_FAIL, with the reason printed, only when it cannot. */
 int vt_cmd_movie_helper(int argc, char **argv);
-/* Replace this process with the helper program name, given argv[0 .. argc) (argv[0] the
- * command's name); returns VT_EXIT_FAIL, with the reason printed, only when it cannot. */
-int vt_cli_exec_helper(const char *name, int argc, char **argv);
 
 /* Print "vtube CMD: <message>" and the usage text to stderr; returns VT_EXIT_USAGE. */
 int vt_cli_usage_error(const char *cmd, const char *usage, const char *fmt, ...)

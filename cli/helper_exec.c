@@ -48,7 +48,9 @@ static int find_helper(const char *name, const char *dir, char *path, size_t siz
     return -1;
 }
 
-int vt_cli_exec_helper(const char *name, int argc, char **argv)
+/* Replace this process with the helper program name, given argv[0 .. argc) (argv[0] the
+ * command's name). */
+static int exec_helper(const char *name, int argc, char **argv)
 {
     char dir[PATH_MAX], path[PATH_MAX + 64], tried[2 * PATH_MAX + 200];
     if (own_folder(dir, sizeof dir) != 0)
@@ -74,5 +76,5 @@ int vt_cli_exec_helper(const char *name, int argc, char **argv)
 
 int vt_cmd_movie_helper(int argc, char **argv)
 {
-    return vt_cli_exec_helper("vtube-movie", argc, argv);
+    return exec_helper("vtube-movie", argc, argv);
 }
