@@ -60,7 +60,8 @@ typedef struct vt_sim_touch {
     unsigned char *ongoing; /* 1: an ongoing contact, whose new history the kernel has written
                                to the list */
     double *out;            /* [4 per touch] fxv, fyv (force on i, dyn), a_i F_s, a_j F_s (dyn cm)
-                               of an ongoing contact */
+                               of an ongoing contact (the geometry n̂, overlap of each group
+                               of 4 before the law, vt_sim_kernel_avx2_ongoing) */
     double *edge;           /* [8 per touch] fxv, fyv, F_s, 0, gxv, gyv, G_s, 0 of a contact that
                                begins or ends (force and step average, vt_sim_pair_edge) */
     unsigned char *edge_on; /* 1: that edge contributes */

@@ -1,7 +1,8 @@
 /* The AVX2 force kernel: the disk–disk forces of one step in three passes over the neighbour
  * list, and the candidate test of the list build.
  *  select   the entries that overlap or were active, 4 entries at a time, into s->touch;
- *  ongoing  the law of the contacts that were and stay in contact, 4 at a time;
+ *  ongoing  the law of the contacts that were and stay in contact, 4 at a time: the geometry
+ *           of every touch first, then the law;
  *  sum      the force totals of every disk, with each disk's (fx, fy, tq) and (gx, gy, gt) as
  *           the lanes of a vector, in pair_forces_scalar's order (vt_engine.c); the contacts
  *           that begin or end go through the scalar law (vt_sim_pair_edge) on the way.
@@ -273,22 +274,44 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, vt_si
     unsigned char *restrict ongoing = t->ongoing;
     double *restrict outp = t->out;
     t->nedge = 0;
+    /* Two passes. The first: the geometry of every group (n̂ and overlap) into out, which the
+     * second overwrites group by group after reading it. A group's square root and division,
+     * then the law's division, made one chain of ~100 cycles that the core's window could not
+     * overlap with the next group's; split, each pass overlaps its groups (the law ~20 % faster,
+     * H = 28). */
+    for (int c = 0; c < m; c += 4) {
+        const int *ic = ti + c, *jc = tj + c;
+        __m256d xi, yi, xj, yj, wi, ai, wj, aj;
+        load_pair(rec, ic, 0, &xi, &yi);
+        load_pair(rec, jc, 0, &xj, &yj);
+        load_pair(rec, ic, 6, &wi, &ai);
+        load_pair(rec, jc, 6, &wj, &aj);
+        /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
+        const __m256d sh = gather4(shift, tk[c], tk[c + 1], tk[c + 2], tk[c + 3]);
+        const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), sh);
+        const __m256d dy = _mm256_sub_pd(yi, yj);
+        /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap */
+        const __m256d r =
+            _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+        const __m256d inv = _mm256_div_pd(one, r);
+        double *g = outp + 4 * c;
+        _mm256_storeu_pd(g, _mm256_mul_pd(dx, inv));
+        _mm256_storeu_pd(g + 4, _mm256_mul_pd(dy, inv));
+        _mm256_storeu_pd(g + 8, _mm256_sub_pd(_mm256_add_pd(ai, aj), r));
+    }
     for (int c = 0; c < m; c += 4) {
         /* Disk values from the packed records, entry values by broadcasts: no 4-lane gather
          * (it costs more than these loads) and few shuffles. */
         const int *ic = ti + c, *jc = tj + c;
         const int k0 = tk[c], k1 = tk[c + 1], k2 = tk[c + 2], k3 = tk[c + 3];
 #define GK(arr) gather4(arr, k0, k1, k2, k3)
-        __m256d xi, yi, xj, yj, pxi, pyi, pxj, pyj, vxi, vyi, vxj, vyj, wi, ai, wj, aj;
-        load_pair(rec, ic, 0, &xi, &yi);
-        load_pair(rec, jc, 0, &xj, &yj);
+        __m256d pxi, pyi, pxj, pyj, vxi, vyi, vxj, vyj, wi, ai, wj, aj;
         load_pair(rec, ic, 2, &pxi, &pyi);
         load_pair(rec, jc, 2, &pxj, &pyj);
         load_pair(rec, ic, 4, &vxi, &vyi);
         load_pair(rec, jc, 4, &vxj, &vyj);
         load_pair(rec, ic, 6, &wi, &ai);
         load_pair(rec, jc, 6, &wj, &aj);
-        const __m256d ddx = _mm256_sub_pd(xi, xj), ddy = _mm256_sub_pd(yi, yj);
         const __m256d dvx = _mm256_sub_pd(pxi, pxj), dvy = _mm256_sub_pd(pyi, pyj);
         /* (ds, fn) of each entry's history, as two vectors */
         const __m256d h02 = _mm256_insertf128_pd(
@@ -296,15 +319,9 @@ __attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, vt_si
         const __m256d h13 = _mm256_insertf128_pd(
             _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k1].ds)), _mm_loadu_pd(&hist[k3].ds), 1);
         const __m256d ds_old = _mm256_unpacklo_pd(h02, h13), fn_old = _mm256_unpackhi_pd(h02, h13);
-        /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
-        const __m256d dx = _mm256_sub_pd(ddx, GK(shift));
-        const __m256d dy = ddy;
-        /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap, v·n̂ */
-        const __m256d r =
-            _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
-        const __m256d inv = _mm256_div_pd(one, r);
-        const __m256d nx = _mm256_mul_pd(dx, inv), ny = _mm256_mul_pd(dy, inv);
-        const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ai, aj), r);
+        const double *g = outp + 4 * c;
+        const __m256d nx = _mm256_loadu_pd(g), ny = _mm256_loadu_pd(g + 4);
+        const __m256d ov = _mm256_loadu_pd(g + 8);
         const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
         /* vt_half = (−hvx n_y + hvy n_x) − (a_i ω_i + a_j ω_j) */
         const __m256d hvx = _mm256_sub_pd(vxi, vxj), hvy = _mm256_sub_pd(vyi, vyj);
