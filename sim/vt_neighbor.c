@@ -336,21 +336,59 @@ static void scatter_rows(vt_sim_part *P, vt_sim_list *L)
         lj[cur[ti[k]]++] = tj[k];
 }
 
-/* Rows r0 .. r1 − 1 sorted by j (insertion sort: rows are short). */
+/* Compare-exchange without a branch: v[a] ≤ v[b] afterwards. */
+static inline void cswap(int *v, int a, int b)
+{
+    const int x = v[a], y = v[b];
+    v[a] = x < y ? x : y;
+    v[b] = x < y ? y : x;
+}
+
+/* A row of up to 6 entries sorted by a fixed network of compare-exchanges (Knuth, TAOCP 5.3.4;
+ * each checked on all n^n inputs), longer ones by insertion: an insertion sort's branches
+ * mispredict about once an entry, in no pattern. */
+static void sort_row(int *v, int len)
+{
+    switch (len) {
+    case 0:
+    case 1:
+        return;
+    case 2:
+        cswap(v, 0, 1);
+        return;
+    case 3:
+        cswap(v, 0, 1); cswap(v, 1, 2); cswap(v, 0, 1);
+        return;
+    case 4:
+        cswap(v, 0, 1); cswap(v, 2, 3); cswap(v, 0, 2); cswap(v, 1, 3);
+        cswap(v, 1, 2);
+        return;
+    case 5:
+        cswap(v, 0, 1); cswap(v, 3, 4); cswap(v, 2, 4); cswap(v, 2, 3);
+        cswap(v, 0, 3); cswap(v, 0, 2); cswap(v, 1, 4); cswap(v, 1, 3);
+        cswap(v, 1, 2);
+        return;
+    case 6:
+        cswap(v, 0, 5); cswap(v, 1, 3); cswap(v, 2, 4); cswap(v, 1, 2);
+        cswap(v, 3, 4); cswap(v, 0, 3); cswap(v, 2, 5); cswap(v, 0, 1);
+        cswap(v, 2, 3); cswap(v, 4, 5); cswap(v, 1, 2); cswap(v, 3, 4);
+        return;
+    }
+    for (int e = 1; e < len; e++) {
+        int x = v[e], b = e - 1;
+        while (b >= 0 && v[b] > x) {
+            v[b + 1] = v[b];
+            b--;
+        }
+        v[b + 1] = x;
+    }
+}
+
+/* Rows r0 .. r1 − 1 sorted by j. */
 static void sort_rows(vt_sim_list *L, int r0, int r1)
 {
-    int *restrict lj = L->j;
-    for (int i = r0; i < r1; i++) {
-        const int e0 = L->start[i], e1 = L->start[i + 1];
-        for (int e = e0 + 1; e < e1; e++) {
-            int v = lj[e], b = e - 1;
-            while (b >= e0 && lj[b] > v) {
-                lj[b + 1] = lj[b];
-                b--;
-            }
-            lj[b + 1] = v;
-        }
-    }
+    for (int i = r0; i < r1; i++)
+        sort_row(L->j + L->start[i], L->start[i + 1] - L->start[i]);
 }
 
 /* The per-entry values of rows r0 .. r1 − 1 of list L: sums of radii and, for a pair that the

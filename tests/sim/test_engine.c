@@ -213,6 +213,50 @@ static double candidates_per_disk(double width)
     return c;
 }
 
+/* The neighbour list against all pairs, at the positions of its build: every pair within reach
+ * (gap below the skin, nearest periodic image) is listed once, as i < j in row i, and nothing
+ * else; each row is in ascending j (the order every force sum follows). A skin of k a_max makes
+ * rows of every length the row sort handles (its networks up to 6 entries, insertion beyond). */
+static void list_against_all_pairs(double width, double skin_over_amax)
+{
+    vt_sim *s = create_box(12, width);
+    vt_err err = {0};
+    vt_sim_set_drive(s, 1);
+    for (int k = 0; k < 2000; k++)
+        REQUIRE(vt_sim_step(s, &err) == VT_OK, "%s", err.msg);
+    s->skin = skin_over_amax * s->a_max;
+    s->nb_stale = 1;
+    REQUIRE(vt_sim_step(s, &err) == VT_OK, "%s", err.msg);
+    const int n = s->n;
+    long missing = 0, extra = 0, unsorted = 0, longest = 0;
+    for (int i = 0; i < n; i++) {
+        const int e0 = s->nb.start[i], e1 = s->nb.start[i + 1];
+        longest = e1 - e0 > longest ? e1 - e0 : longest;
+        for (int e = e0; e < e1; e++)
+            unsorted += s->nb.j[e] <= i || (e > e0 && s->nb.j[e] <= s->nb.j[e - 1]);
+        int e = e0;
+        for (int j = i + 1; j < n; j++) {
+            double dx = fabs(s->xb[i] - s->xb[j]);
+            dx = fmod(dx, width);
+            dx = fmin(dx, width - dx);
+            const double dy = s->yb[i] - s->yb[j], reach = s->a[i] + s->a[j] + s->skin;
+            const int within = dx * dx + dy * dy < reach * reach;
+            const int listed = e < e1 && s->nb.j[e] == j;
+            e += listed;
+            missing += within && !listed;
+            extra += listed && !within;
+        }
+    }
+    printf("  list at width %g, skin %g a_max: %d entries, longest row %ld; %ld missing, %ld "
+           "extra, %ld out of order\n",
+           width, skin_over_amax, s->nb.start[n], longest, missing, extra, unsorted);
+    CHECK(missing == 0 && extra == 0 && unsorted == 0,
+          "neighbour list at width %g, skin %g a_max: %ld pairs missing, %ld extra, %ld rows "
+          "out of order",
+          width, skin_over_amax, missing, extra, unsorted);
+    vt_sim_free(s);
+}
+
 /* The initial column of a box of width w: no two disks overlap (all pairs, nearest periodic
  * image), every disk lies above the resting plate and inside [0, w); a box of width 8 or more is
  * filled in strips of 4 to 8, each with its share of consecutive indices (so that the threads'
@@ -284,6 +328,9 @@ int main(void)
     energy_settle(VT_SIM_SHEAR_LITERAL, 0.0, "literal, mu 0");
     single_disk();
     five_monodisperse();
+    list_against_all_pairs(1.0, 0.6);
+    list_against_all_pairs(1.0, 4.0);
+    list_against_all_pairs(7.0, 2.0);
     determinism();
     /* An all-pairs search would examine N/2 pairs per disk: 150 at width 20, 30 at width 4. */
     double c4 = candidates_per_disk(4.0), c20 = candidates_per_disk(20.0);
