@@ -331,9 +331,12 @@ static void row_starts(vt_sim *s, vt_sim_list *L, int nt)
 static void scatter_rows(vt_sim_part *P, vt_sim_list *L)
 {
     const int *restrict ti = P->cand_i, *restrict tj = P->cand_j;
-    int *restrict cur = P->rowpos, *restrict lj = L->j;
-    for (int k = 0; k < P->ncand; k++)
-        lj[cur[ti[k]]++] = tj[k];
+    int *restrict cur = P->rowpos, *restrict li = L->i, *restrict lj = L->j;
+    for (int k = 0; k < P->ncand; k++) {
+        const int e = cur[ti[k]]++;
+        li[e] = ti[k];
+        lj[e] = tj[k];
+    }
 }
 
 /* Compare-exchange without a branch: v[a] ≤ v[b] afterwards. */
@@ -344,7 +347,7 @@ static inline void cswap(int *v, int a, int b)
     v[b] = x < y ? y : x;
 }
 
-/* A row of up to 6 entries sorted by a fixed network of compare-exchanges (Knuth, TAOCP 5.3.4;
+/* A row of up to 8 entries sorted by a fixed network of compare-exchanges (Knuth, TAOCP 5.3.4;
  * each checked on all n^n inputs), longer ones by insertion: an insertion sort's branches
  * mispredict about once an entry, in no pattern. */
 static void sort_row(int *v, int len)
@@ -373,6 +376,19 @@ static void sort_row(int *v, int len)
         cswap(v, 3, 4); cswap(v, 0, 3); cswap(v, 2, 5); cswap(v, 0, 1);
         cswap(v, 2, 3); cswap(v, 4, 5); cswap(v, 1, 2); cswap(v, 3, 4);
         return;
+    case 7: /* Batcher's odd–even merge sort of 8 without the comparators of the 8th */
+        cswap(v, 0, 1); cswap(v, 2, 3); cswap(v, 4, 5); cswap(v, 0, 2);
+        cswap(v, 1, 3); cswap(v, 4, 6); cswap(v, 1, 2); cswap(v, 5, 6);
+        cswap(v, 0, 4); cswap(v, 1, 5); cswap(v, 2, 6); cswap(v, 2, 4);
+        cswap(v, 3, 5); cswap(v, 1, 2); cswap(v, 3, 4); cswap(v, 5, 6);
+        return;
+    case 8: /* Batcher's odd–even merge sort */
+        cswap(v, 0, 1); cswap(v, 2, 3); cswap(v, 4, 5); cswap(v, 6, 7);
+        cswap(v, 0, 2); cswap(v, 1, 3); cswap(v, 4, 6); cswap(v, 5, 7);
+        cswap(v, 1, 2); cswap(v, 5, 6); cswap(v, 0, 4); cswap(v, 1, 5);
+        cswap(v, 2, 6); cswap(v, 3, 7); cswap(v, 2, 4); cswap(v, 3, 5);
+        cswap(v, 1, 2); cswap(v, 3, 4); cswap(v, 5, 6);
+        return;
     }
     for (int e = 1; e < len; e++) {
         int x = v[e], b = e - 1;
@@ -391,38 +407,45 @@ static void sort_rows(vt_sim_list *L, int r0, int r1)
         sort_row(L->j + L->start[i], L->start[i + 1] - L->start[i]);
 }
 
-/* The per-entry values of rows r0 .. r1 − 1 of list L: sums of radii and, for a pair that the
- * old list O held (when have_old), its effective mass, image shift, state and history; new pairs
- * start inactive. */
+/* A pair (i, j) of a list as one key, in the list's order (rows by i, each by j). */
+static inline long long pair_key(int i, int j)
+{
+    return (long long)i << 32 | (unsigned)j;
+}
+
+/* The per-entry values of rows r0 .. r1 − 1 of list L (whose i and j are set): sums of radii
+ * and, for a pair that the old list O held (when have_old), its effective mass, image shift,
+ * state and history; new pairs start inactive. One merge of the two lists' entries in their
+ * order, over the rows together (a loop per row mispredicts its end, rows being short). */
 static void list_inherit(const vt_sim *s, vt_sim_list *L, const vt_sim_list *O, int have_old,
                          int r0, int r1)
 {
     const double w = s->width;
     const double *restrict x = s->x, *restrict a = s->a, *restrict m = s->m;
-    for (int i = r0; i < r1; i++) {
-        const int e0 = L->start[i], e1 = L->start[i + 1];
-        int b = have_old ? O->start[i] : 0, b1 = have_old ? O->start[i + 1] : 0;
-        for (int e = e0; e < e1; e++) {
-            const int j = L->j[e];
-            L->i[e] = i;
+    const int *restrict li = L->i, *restrict lj = L->j, *restrict oi = O->i, *restrict oj = O->j;
+    int b = have_old ? O->start[r0] : 0;
+    const int b1 = have_old ? O->start[r1] : 0;
+    for (int e = L->start[r0]; e < L->start[r1]; e++) {
+        const int i = li[e], j = lj[e];
+        const long long key = pair_key(i, j);
+        while (b < b1 && pair_key(oi[b], oj[b]) < key)
+            b++;
+        if (b < b1 && pair_key(oi[b], oj[b]) == key) {
+            /* Listed before: the sums and m_e are the same functions of (i, j), and the image
+             * is the same, since the pair stayed within reach < width / 2 of it (its separation
+             * moved by less than a skin since the last build). No division. */
+            L->sum2[e] = O->sum2[b];
+            L->me[e] = O->me[b];
+            L->shift[e] = O->shift[b];
+            L->active[e] = O->active[b];
+            L->hist[e] = O->hist[b];
+        } else {
             const double sum = a[i] + a[j];
             L->sum2[e] = sum * sum;
-            while (b < b1 && O->j[b] < j)
-                b++;
-            if (b < b1 && O->j[b] == j) {
-                /* Listed before: m_e is the same function of (i, j), and the image is the same,
-                 * since the pair stayed within reach < width / 2 of it (its separation moved by
-                 * less than a skin since the last build). No division. */
-                L->me[e] = O->me[b];
-                L->shift[e] = O->shift[b];
-                L->active[e] = O->active[b];
-                L->hist[e] = O->hist[b];
-            } else {
-                L->me[e] = m[i] * m[j] / (m[i] + m[j]);
-                L->shift[e] = w * nearest_int((x[i] - x[j]) / w);
-                L->active[e] = 0;
-                L->hist[e] = (vt_sim_hist){0};
-            }
+            L->me[e] = m[i] * m[j] / (m[i] + m[j]);
+            L->shift[e] = w * nearest_int((x[i] - x[j]) / w);
+            L->active[e] = 0;
+            L->hist[e] = (vt_sim_hist){0};
         }
     }
 }
