@@ -253,158 +253,201 @@ __attribute__((target("avx2"))) static inline __m256d fabs4(__m256d v)
     return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v);
 }
 
-/* contact_ongoing for 4 touches, each line the scalar expression it mirrors. */
-__attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, vt_sim_part *P)
+/* What the law of the ongoing contacts reads, as restrict locals (the vector stores may alias
+ * anything, so pointers read through the engine's structs would be reloaded after each). */
+typedef struct law_io {
+    __m256d kn, ks, ndamp, h, inv_1h, mu, dt, one, zero, sign, ks_pos;
+    int truncate, m;
+    const int *restrict tk, *restrict ti, *restrict tj, *restrict tact;
+    const double *restrict rec, *restrict shift, *restrict me;
+    vt_sim_hist *restrict hist;
+    unsigned char *restrict ongoing;
+    double *restrict out;
+    vt_sim_touch *t;
+} law_io;
+
+/* The front of the law for the group of touches c .. c+3: what the normal force and the
+ * shear need, up to the limit μ|f_n|. */
+typedef struct law_front {
+    __m256d fn, ds, lim, vn, ai, aj;
+} law_front;
+
+/* The geometry of every group (n̂ and overlap) into out, which the law overwrites group by
+ * group after reading it. */
+__attribute__((target("avx2"), always_inline)) static inline void law_geometry(const law_io *io)
 {
-    vt_sim_list *L = &s->nb;
-    vt_sim_touch *t = &P->touch;
-    const int m = P->m;
-    const __m256d kn = _mm256_set1_pd(s->kn), ks = _mm256_set1_pd(s->ks);
-    const __m256d ndamp = _mm256_set1_pd(-s->damp); /* −γ, as the unary minus of the law */
-    const __m256d h = _mm256_set1_pd(s->half_gdt), inv_1h = _mm256_set1_pd(s->inv_1h);
-    const __m256d mu = _mm256_set1_pd(s->mu), dt = _mm256_set1_pd(s->dt);
-    const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
-    const __m256d sign = _mm256_set1_pd(-0.0);
-    const int truncate = s->shear_truncate;
-    const __m256d ks_pos = _mm256_cmp_pd(ks, zero, _CMP_GT_OQ);
-    /* Locals, so that the loop keeps them in registers across its stores. */
-    const int *restrict tk = t->k, *restrict ti = t->i, *restrict tj = t->j, *restrict tact = t->act;
-    const double *restrict rec = s->rec, *restrict shift = L->shift, *restrict me = L->me;
-    vt_sim_hist *restrict hist = L->hist;
-    unsigned char *restrict ongoing = t->ongoing;
-    double *restrict outp = t->out;
-    t->nedge = 0;
-    /* Two passes. The first: the geometry of every group (n̂ and overlap) into out, which the
-     * second overwrites group by group after reading it. A group's square root and division,
-     * then the law's division, made one chain of ~100 cycles that the core's window could not
-     * overlap with the next group's; split, each pass overlaps its groups (the law ~20 % faster,
-     * H = 28). */
-    for (int c = 0; c < m; c += 4) {
-        const int *ic = ti + c, *jc = tj + c;
+    for (int c = 0; c < io->m; c += 4) {
+        const int *ic = io->ti + c, *jc = io->tj + c, *kc = io->tk + c;
         __m256d xi, yi, xj, yj, wi, ai, wj, aj;
-        load_pair(rec, ic, 0, &xi, &yi);
-        load_pair(rec, jc, 0, &xj, &yj);
-        load_pair(rec, ic, 6, &wi, &ai);
-        load_pair(rec, jc, 6, &wj, &aj);
+        load_pair(io->rec, ic, 0, &xi, &yi);
+        load_pair(io->rec, jc, 0, &xj, &yj);
+        load_pair(io->rec, ic, 6, &wi, &ai);
+        load_pair(io->rec, jc, 6, &wj, &aj);
         /* dx = xi − x[j] − shift[k], dy = yi − y[j] */
-        const __m256d sh = gather4(shift, tk[c], tk[c + 1], tk[c + 2], tk[c + 3]);
+        const __m256d sh = gather4(io->shift, kc[0], kc[1], kc[2], kc[3]);
         const __m256d dx = _mm256_sub_pd(_mm256_sub_pd(xi, xj), sh);
         const __m256d dy = _mm256_sub_pd(yi, yj);
         /* vt_sim_contact_pair_geom: r, 1/r, n̂, overlap */
         const __m256d r =
             _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
-        const __m256d inv = _mm256_div_pd(one, r);
-        double *g = outp + 4 * c;
+        const __m256d inv = _mm256_div_pd(io->one, r);
+        double *g = io->out + 4 * c;
         _mm256_storeu_pd(g, _mm256_mul_pd(dx, inv));
         _mm256_storeu_pd(g + 4, _mm256_mul_pd(dy, inv));
         _mm256_storeu_pd(g + 8, _mm256_sub_pd(_mm256_add_pd(ai, aj), r));
     }
-    for (int c = 0; c < m; c += 4) {
-        /* Disk values from the packed records, entry values by broadcasts: no 4-lane gather
-         * (it costs more than these loads) and few shuffles. */
-        const int *ic = ti + c, *jc = tj + c;
-        const int k0 = tk[c], k1 = tk[c + 1], k2 = tk[c + 2], k3 = tk[c + 3];
-#define GK(arr) gather4(arr, k0, k1, k2, k3)
-        __m256d pxi, pyi, pxj, pyj, vxi, vyi, vxj, vyj, wi, ai, wj, aj;
-        load_pair(rec, ic, 2, &pxi, &pyi);
-        load_pair(rec, jc, 2, &pxj, &pyj);
-        load_pair(rec, ic, 4, &vxi, &vyi);
-        load_pair(rec, jc, 4, &vxj, &vyj);
-        load_pair(rec, ic, 6, &wi, &ai);
-        load_pair(rec, jc, 6, &wj, &aj);
-        const __m256d dvx = _mm256_sub_pd(pxi, pxj), dvy = _mm256_sub_pd(pyi, pyj);
-        /* (ds, fn) of each entry's history, as two vectors */
-        const __m256d h02 = _mm256_insertf128_pd(
-            _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k0].ds)), _mm_loadu_pd(&hist[k2].ds), 1);
-        const __m256d h13 = _mm256_insertf128_pd(
-            _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k1].ds)), _mm_loadu_pd(&hist[k3].ds), 1);
-        const __m256d ds_old = _mm256_unpacklo_pd(h02, h13), fn_old = _mm256_unpackhi_pd(h02, h13);
-        const double *g = outp + 4 * c;
-        const __m256d nx = _mm256_loadu_pd(g), ny = _mm256_loadu_pd(g + 4);
-        const __m256d ov = _mm256_loadu_pd(g + 8);
-        const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
-        /* vt_half = (−hvx n_y + hvy n_x) − (a_i ω_i + a_j ω_j) */
-        const __m256d hvx = _mm256_sub_pd(vxi, vxj), hvy = _mm256_sub_pd(vyi, vyj);
-        const __m256d spin = _mm256_add_pd(_mm256_mul_pd(ai, wi), _mm256_mul_pd(aj, wj));
-        const __m256d vt_half = _mm256_sub_pd(
-            _mm256_add_pd(_mm256_mul_pd(_mm256_xor_pd(hvx, sign), ny), _mm256_mul_pd(hvy, nx)),
-            spin);
-        /* fn = (k_n δ + (−γ m_e) v_n + h fn_old) / (1 + h) */
-        const __m256d damping = _mm256_mul_pd(_mm256_mul_pd(ndamp, GK(me)), vn);
-        const __m256d fn = _mm256_mul_pd(
-            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(kn, ov), damping),
-                          _mm256_mul_pd(h, fn_old)),
-            inv_1h);
-        /* ds = ds_old + vt_half dt; limit μ|fn| */
-        __m256d ds = _mm256_add_pd(ds_old, _mm256_mul_pd(vt_half, dt));
-        const __m256d lim = _mm256_mul_pd(mu, fabs4(fn));
-        if (truncate) {
-            /* vt_sim_contact_truncate_shear: ±limit / k_s when k_s > 0 and k_s|ds| > limit */
-            const __m256d over = _mm256_and_pd(
-                ks_pos, _mm256_cmp_pd(_mm256_mul_pd(ks, fabs4(ds)), lim, _CMP_GT_OQ));
-            /* (−limit) / k_s is −(limit / k_s) exactly (round to nearest is symmetric): one
-             * division for both signs. */
-            const __m256d q = _mm256_div_pd(lim, ks);
-            const __m256d nq = _mm256_xor_pd(q, sign);
-            const __m256d clip = _mm256_blendv_pd(nq, q, _mm256_cmp_pd(ds, zero, _CMP_GT_OQ));
-            ds = _mm256_blendv_pd(ds, clip, over);
+}
+
+__attribute__((target("avx2"), always_inline)) static inline law_front law_front_of(const law_io *io,
+                                                                                 int c)
+{
+    /* Disk values from the packed records, entry values by broadcasts: no 4-lane gather
+     * (it costs more than these loads) and few shuffles. */
+    const int *ic = io->ti + c, *jc = io->tj + c;
+    const int k0 = io->tk[c], k1 = io->tk[c + 1], k2 = io->tk[c + 2], k3 = io->tk[c + 3];
+    const double *rec = io->rec;
+    const vt_sim_hist *hist = io->hist;
+    law_front F;
+    __m256d pxi, pyi, pxj, pyj, vxi, vyi, vxj, vyj, wi, wj;
+    load_pair(rec, ic, 2, &pxi, &pyi);
+    load_pair(rec, jc, 2, &pxj, &pyj);
+    load_pair(rec, ic, 4, &vxi, &vyi);
+    load_pair(rec, jc, 4, &vxj, &vyj);
+    load_pair(rec, ic, 6, &wi, &F.ai);
+    load_pair(rec, jc, 6, &wj, &F.aj);
+    const __m256d dvx = _mm256_sub_pd(pxi, pxj), dvy = _mm256_sub_pd(pyi, pyj);
+    /* (ds, fn) of each entry's history, as two vectors */
+    const __m256d h02 = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k0].ds)), _mm_loadu_pd(&hist[k2].ds), 1);
+    const __m256d h13 = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_loadu_pd(&hist[k1].ds)), _mm_loadu_pd(&hist[k3].ds), 1);
+    const __m256d ds_old = _mm256_unpacklo_pd(h02, h13), fn_old = _mm256_unpackhi_pd(h02, h13);
+    const double *g = io->out + 4 * c;
+    const __m256d nx = _mm256_loadu_pd(g), ny = _mm256_loadu_pd(g + 4);
+    const __m256d ov = _mm256_loadu_pd(g + 8);
+    F.vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
+    /* vt_half = (−hvx n_y + hvy n_x) − (a_i ω_i + a_j ω_j) */
+    const __m256d hvx = _mm256_sub_pd(vxi, vxj), hvy = _mm256_sub_pd(vyi, vyj);
+    const __m256d spin = _mm256_add_pd(_mm256_mul_pd(F.ai, wi), _mm256_mul_pd(F.aj, wj));
+    const __m256d vt_half = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_mul_pd(_mm256_xor_pd(hvx, io->sign), ny), _mm256_mul_pd(hvy, nx)),
+        spin);
+    /* fn = (k_n δ + (−γ m_e) v_n + h fn_old) / (1 + h) */
+    const __m256d me = gather4(io->me, k0, k1, k2, k3);
+    const __m256d damping = _mm256_mul_pd(_mm256_mul_pd(io->ndamp, me), F.vn);
+    F.fn = _mm256_mul_pd(
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(io->kn, ov), damping),
+                      _mm256_mul_pd(io->h, fn_old)),
+        io->inv_1h);
+    /* ds = ds_old + vt_half dt; limit μ|fn| */
+    F.ds = _mm256_add_pd(ds_old, _mm256_mul_pd(vt_half, io->dt));
+    F.lim = _mm256_mul_pd(io->mu, fabs4(F.fn));
+    return F;
+}
+
+/* The back of the law for group c: the shear's truncation and force, the forces, which touches
+ * go on, and the stores. */
+__attribute__((target("avx2"), always_inline)) static inline void law_back(const law_io *io,
+                                                                         const law_front *F, int c)
+{
+    const __m256d ks = io->ks, zero = io->zero, sign = io->sign, fn = F->fn, lim = F->lim;
+    const int k0 = io->tk[c], k1 = io->tk[c + 1], k2 = io->tk[c + 2], k3 = io->tk[c + 3];
+    __m256d ds = F->ds;
+    if (io->truncate) {
+        /* vt_sim_contact_truncate_shear: ±limit / k_s when k_s > 0 and k_s|ds| > limit */
+        const __m256d over = _mm256_and_pd(
+            io->ks_pos, _mm256_cmp_pd(_mm256_mul_pd(ks, fabs4(ds)), lim, _CMP_GT_OQ));
+        /* (−limit) / k_s is −(limit / k_s) exactly (round to nearest is symmetric): one
+         * division for both signs. */
+        const __m256d q = _mm256_div_pd(lim, ks);
+        const __m256d nq = _mm256_xor_pd(q, sign);
+        const __m256d clip = _mm256_blendv_pd(nq, q, _mm256_cmp_pd(ds, zero, _CMP_GT_OQ));
+        ds = _mm256_blendv_pd(ds, clip, over);
+    }
+    /* vt_sim_contact_tangential: mag = min(k_s|ds|, limit) as (spring < limit ? spring :
+     * limit); F_s = ds > 0 ? −mag : (ds < 0 ? mag : 0) */
+    const __m256d spring = _mm256_mul_pd(ks, fabs4(ds));
+    const __m256d mag = _mm256_blendv_pd(lim, spring, _mm256_cmp_pd(spring, lim, _CMP_LT_OQ));
+    __m256d ft = _mm256_blendv_pd(zero, mag, _mm256_cmp_pd(ds, zero, _CMP_LT_OQ));
+    ft = _mm256_blendv_pd(ft, _mm256_xor_pd(mag, sign), _mm256_cmp_pd(ds, zero, _CMP_GT_OQ));
+    /* force on i: fn n̂ + F_s t̂, t̂ = (−n_y, n_x) */
+    double *out = io->out + 4 * c;
+    const __m256d nx = _mm256_loadu_pd(out), ny = _mm256_loadu_pd(out + 4);
+    const __m256d ov = _mm256_loadu_pd(out + 8);
+    const __m256d fxv =
+        _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, _mm256_xor_pd(ny, sign)));
+    const __m256d fyv = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
+    /* Ongoing lanes: active and still overlapping (the test of pair_force). */
+    const __m128i act = _mm_loadu_si128((const __m128i *)(io->tact + c));
+    const int on = _mm256_movemask_pd(_mm256_cmp_pd(ov, zero, _CMP_GT_OQ)) &
+                   _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
+    /* The touches that begin or end, for vt_sim_part_edges (rare; lanes past m are padding). */
+    if (__builtin_expect(on != 15, 0)) {
+        vt_sim_touch *t = io->t;
+        int edges = ~on & (io->m - c < 4 ? (1 << (io->m - c)) - 1 : 15);
+        while (edges) {
+            t->edges[t->nedge++] = c + __builtin_ctz((unsigned)edges);
+            edges &= edges - 1;
         }
-        /* vt_sim_contact_tangential: mag = min(k_s|ds|, limit) as (spring < limit ? spring :
-         * limit); F_s = ds > 0 ? −mag : (ds < 0 ? mag : 0) */
-        const __m256d spring = _mm256_mul_pd(ks, fabs4(ds));
-        const __m256d mag =
-            _mm256_blendv_pd(lim, spring, _mm256_cmp_pd(spring, lim, _CMP_LT_OQ));
-        __m256d ft = _mm256_blendv_pd(zero, mag, _mm256_cmp_pd(ds, zero, _CMP_LT_OQ));
-        ft = _mm256_blendv_pd(ft, _mm256_xor_pd(mag, sign), _mm256_cmp_pd(ds, zero, _CMP_GT_OQ));
-        /* force on i: fn n̂ + F_s t̂, t̂ = (−n_y, n_x) */
-        const __m256d fxv =
-            _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, _mm256_xor_pd(ny, sign)));
-        const __m256d fyv = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
-#undef GK
-        /* Ongoing lanes: active and still overlapping (the test of pair_force). */
-        const __m128i act = _mm_loadu_si128((const __m128i *)(tact + c));
-        const int on = _mm256_movemask_pd(_mm256_cmp_pd(ov, zero, _CMP_GT_OQ)) &
-                       _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(act, _mm_setzero_si128())));
-        /* The touches that begin or end, for vt_sim_part_edges (rare; lanes past m are
-         * padding). */
-        if (__builtin_expect(on != 15, 0)) {
-            int edges = ~on & (m - c < 4 ? (1 << (m - c)) - 1 : 15);
-            while (edges) {
-                t->edges[t->nedge++] = c + __builtin_ctz((unsigned)edges);
-                edges &= edges - 1;
-            }
-        }
-        /* one byte per touch: bits of `on` spread out (bit l to byte l) */
-        const uint32_t bytes = (uint32_t)(on & 1) | (uint32_t)(on & 2) << 7 |
-                               (uint32_t)(on & 4) << 14 | (uint32_t)(on & 8) << 21;
-        memcpy(ongoing + c, &bytes, sizeof bytes);
-        /* Per touch: fxv, fyv, a_i F_s, a_j F_s; per ongoing entry: its new history (ds, fn,
-         * ft, vn), each as interleaved halves. */
-        const __m256d o2 = _mm256_mul_pd(ai, ft), o3 = _mm256_mul_pd(aj, ft);
-        double *out = outp + 4 * c;
-        store_halves(out, out + 8, _mm256_unpacklo_pd(fxv, fyv));
-        store_halves(out + 4, out + 12, _mm256_unpackhi_pd(fxv, fyv));
-        store_halves(out + 2, out + 10, _mm256_unpacklo_pd(o2, o3));
-        store_halves(out + 6, out + 14, _mm256_unpackhi_pd(o2, o3));
-        const __m256d df0 = _mm256_unpacklo_pd(ds, fn), df1 = _mm256_unpackhi_pd(ds, fn);
-        const __m256d tv0 = _mm256_unpacklo_pd(ft, vn), tv1 = _mm256_unpackhi_pd(ft, vn);
-        vt_sim_hist *wh = hist;
-        if (on & 1) {
-            _mm_storeu_pd(&wh[k0].ds, _mm256_castpd256_pd128(df0));
-            _mm_storeu_pd(&wh[k0].ft, _mm256_castpd256_pd128(tv0));
-        }
-        if (on & 2) {
-            _mm_storeu_pd(&wh[k1].ds, _mm256_castpd256_pd128(df1));
-            _mm_storeu_pd(&wh[k1].ft, _mm256_castpd256_pd128(tv1));
-        }
-        if (on & 4) {
-            _mm_storeu_pd(&wh[k2].ds, _mm256_extractf128_pd(df0, 1));
-            _mm_storeu_pd(&wh[k2].ft, _mm256_extractf128_pd(tv0, 1));
-        }
-        if (on & 8) {
-            _mm_storeu_pd(&wh[k3].ds, _mm256_extractf128_pd(df1, 1));
-            _mm_storeu_pd(&wh[k3].ft, _mm256_extractf128_pd(tv1, 1));
-        }
+    }
+    /* one byte per touch: bits of `on` spread out (bit l to byte l) */
+    const uint32_t bytes = (uint32_t)(on & 1) | (uint32_t)(on & 2) << 7 |
+                           (uint32_t)(on & 4) << 14 | (uint32_t)(on & 8) << 21;
+    memcpy(io->ongoing + c, &bytes, sizeof bytes);
+    /* Per touch: fxv, fyv, a_i F_s, a_j F_s; per ongoing entry: its new history (ds, fn, ft,
+     * vn), each as interleaved halves. */
+    const __m256d o2 = _mm256_mul_pd(F->ai, ft), o3 = _mm256_mul_pd(F->aj, ft);
+    store_halves(out, out + 8, _mm256_unpacklo_pd(fxv, fyv));
+    store_halves(out + 4, out + 12, _mm256_unpackhi_pd(fxv, fyv));
+    store_halves(out + 2, out + 10, _mm256_unpacklo_pd(o2, o3));
+    store_halves(out + 6, out + 14, _mm256_unpackhi_pd(o2, o3));
+    const __m256d df0 = _mm256_unpacklo_pd(ds, fn), df1 = _mm256_unpackhi_pd(ds, fn);
+    const __m256d tv0 = _mm256_unpacklo_pd(ft, F->vn), tv1 = _mm256_unpackhi_pd(ft, F->vn);
+    vt_sim_hist *wh = io->hist;
+    if (on & 1) {
+        _mm_storeu_pd(&wh[k0].ds, _mm256_castpd256_pd128(df0));
+        _mm_storeu_pd(&wh[k0].ft, _mm256_castpd256_pd128(tv0));
+    }
+    if (on & 2) {
+        _mm_storeu_pd(&wh[k1].ds, _mm256_castpd256_pd128(df1));
+        _mm_storeu_pd(&wh[k1].ft, _mm256_castpd256_pd128(tv1));
+    }
+    if (on & 4) {
+        _mm_storeu_pd(&wh[k2].ds, _mm256_extractf128_pd(df0, 1));
+        _mm_storeu_pd(&wh[k2].ft, _mm256_extractf128_pd(tv0, 1));
+    }
+    if (on & 8) {
+        _mm_storeu_pd(&wh[k3].ds, _mm256_extractf128_pd(df1, 1));
+        _mm_storeu_pd(&wh[k3].ft, _mm256_extractf128_pd(tv1, 1));
+    }
+}
+
+/* contact_ongoing for 4 touches at a time, each line the scalar expression it mirrors: the
+ * geometry of every group first, then the law. The square root and division of the geometry
+ * and the law's division made one chain of ~100 cycles a group that the core's window could
+ * not overlap with the next group's; split in passes, each overlaps its groups (the law ~20 %
+ * faster at H = 28). (Putting the front of group c + 4 before the back of group c in the code
+ * changed nothing.) */
+__attribute__((target("avx2"))) void vt_sim_kernel_avx2_ongoing(vt_sim *s, vt_sim_part *P)
+{
+    const vt_sim_list *L = &s->nb;
+    vt_sim_touch *t = &P->touch;
+    const __m256d zero = _mm256_setzero_pd(), ks = _mm256_set1_pd(s->ks);
+    const law_io io = {
+        .kn = _mm256_set1_pd(s->kn), .ks = ks,
+        .ndamp = _mm256_set1_pd(-s->damp), /* −γ, as the unary minus of the law */
+        .h = _mm256_set1_pd(s->half_gdt), .inv_1h = _mm256_set1_pd(s->inv_1h),
+        .mu = _mm256_set1_pd(s->mu), .dt = _mm256_set1_pd(s->dt), .one = _mm256_set1_pd(1.0),
+        .zero = zero, .sign = _mm256_set1_pd(-0.0),
+        .ks_pos = _mm256_cmp_pd(ks, zero, _CMP_GT_OQ), .truncate = s->shear_truncate,
+        .m = P->m, .tk = t->k, .ti = t->i, .tj = t->j, .tact = t->act, .rec = s->rec,
+        .shift = L->shift, .me = L->me, .hist = L->hist, .ongoing = t->ongoing, .out = t->out,
+        .t = t};
+    t->nedge = 0;
+    law_geometry(&io);
+    for (int c = 0; c < P->m; c += 4) {
+        const law_front F = law_front_of(&io, c);
+        law_back(&io, &F, c);
     }
 }
 
