@@ -8,7 +8,9 @@
 #             and dearer a step, so only runs of one length compare)
 #   threads   the width-64 box on 1 and on 2 threads, run alternately (the machine's speed drifts
 #             over minutes on a shared host, so the two are timed under the same conditions):
-#             best of REPEATS each and the ratio of the bests, and the median of the pairs' ratios
+#             best of REPEATS each and the ratio of the bests, and the median of the pairs' ratios;
+#             before and after, how far apart the first two cores are (a cache line there and
+#             back, tests/sim/bench_pingpong.c: the speed-up depends on it)
 #   analysis  scripts/bench-analysis.sh (one 200-cycle analysis)
 #   render    scripts/bench-render.sh (movie and PNG frame rates), when present
 #   figures   scripts/bench-figures.sh (Fig. 1-3 from nothing), when present
@@ -105,9 +107,20 @@ bench_engine() {
 }
 
 # Width 64 on 1 and 2 threads, alternately.
+# How far apart the first two cores are, a cache line there and back (tests/sim/bench_pingpong.c):
+# on a cloud VM it changes over minutes, and two threads exchange a few hundred lines a step.
+core_distance() {
+  local pp=$BUILD_DIR/tests/sim/bench_pingpong
+  if [ ! -x "$pp" ]; then
+    cmake --build "$BUILD_DIR" --target bench_pingpong >/dev/null 2>&1 || true
+  fi
+  if [ -x "$pp" ]; then "$pp" 2>&1 || true; else echo "(bench_pingpong not built)"; fi
+}
+
 bench_threads() {
   local w1 w2 n steps ratios=() best1="" best2=""
   echo "== threads: width 64 on 1 and 2 threads alternately, best of $REPEATS, load average $(cut -d' ' -f1-3 /proc/loadavg) before"
+  echo "   cores before: $(core_distance)"
   for _ in $(seq "$REPEATS"); do
     read -r w1 n steps < <(run_once "$vtube" W64)
     read -r w2 n steps < <(run_once "$vtube" W64T2)
@@ -119,6 +132,7 @@ bench_threads() {
   median=$(printf '%s\n' "${ratios[@]}" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
   awk -v n="$n" -v s="$steps" -v a="$best1" -v b="$best2" -v m="$median" 'BEGIN {
     printf "1 thread  %8.3f s %12.3g p-steps/s\n2 threads %8.3f s %12.3g p-steps/s\nspeed-up  %.2fx (bests), %.2fx (median of the pairs)\n", a, n * s / a, b, n * s / b, a / b, m }'
+  echo "   cores after: $(core_distance)"
   echo "   load average $(cut -d' ' -f1-3 /proc/loadavg) after"
 }
 

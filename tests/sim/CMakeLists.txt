@@ -18,6 +18,11 @@ set_tests_properties(sim_test_parts PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77
 # The choice between a team's threads and its parts in turn, fed with made-up step times.
 set_tests_properties(sim_test_team PROPERTIES LABELS "unit")
 
+# How far apart two cores are (a cache line there and back): built, not registered
+# (scripts/bench.sh threads prints it before and after its timings).
+add_executable(bench_pingpong bench_pingpong.c)
+target_link_libraries(bench_pingpong PRIVATE Threads::Threads)
+
 add_test(NAME sim_validate COMMAND vtube validate)
 set_tests_properties(sim_validate PROPERTIES LABELS "physics")
 
