@@ -106,7 +106,6 @@ bench_engine() {
   echo "   load average $(cut -d' ' -f1-3 /proc/loadavg) after"
 }
 
-# Width 64 on 1 and 2 threads, alternately.
 # How far apart the first two cores are, a cache line there and back (tests/sim/bench_pingpong.c):
 # on a cloud VM it changes over minutes, and two threads exchange a few hundred lines a step.
 core_distance() {
@@ -117,6 +116,7 @@ core_distance() {
   if [ -x "$pp" ]; then "$pp" 2>&1 || true; else echo "(bench_pingpong not built)"; fi
 }
 
+# Width 64 on 1 and 2 threads, alternately.
 bench_threads() {
   local w1 w2 n steps ratios=() best1="" best2=""
   echo "== threads: width 64 on 1 and 2 threads alternately, best of $REPEATS, load average $(cut -d' ' -f1-3 /proc/loadavg) before"

@@ -215,8 +215,9 @@ static double candidates_per_disk(double width)
 
 /* The neighbour list against all pairs, at the positions of its build: every pair within reach
  * (gap below the skin, nearest periodic image) is listed once, as i < j in row i, and nothing
- * else; each row is in ascending j (the order every force sum follows). A skin of k a_max makes
- * rows of every length the row sort handles (its networks up to 6 entries, insertion beyond). */
+ * else; each row is in ascending j (the order every force sum follows). Skins of 2 and 4 a_max
+ * (every reach still below half the width) make rows of every length the row sort handles (its
+ * networks up to 8 entries, insertion beyond). */
 static void list_against_all_pairs(double width, double skin_over_amax)
 {
     vt_sim *s = create_box(12, width);
@@ -329,7 +330,7 @@ int main(void)
     single_disk();
     five_monodisperse();
     list_against_all_pairs(1.0, 0.6);
-    list_against_all_pairs(1.0, 4.0);
+    list_against_all_pairs(4.0, 4.0);
     list_against_all_pairs(7.0, 2.0);
     determinism();
     /* An all-pairs search would examine N/2 pairs per disk: 150 at width 20, 30 at width 4. */
