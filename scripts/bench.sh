@@ -14,10 +14,17 @@
 #   analysis  scripts/bench-analysis.sh (one 200-cycle analysis)
 #   render    scripts/bench-render.sh (movie and PNG frame rates), when present
 #   figures   scripts/bench-figures.sh (Fig. 1-3 from nothing), when present
-# Usage: scripts/bench.sh [engine|threads|analysis|render|figures ...]   (default: all)
+#   profile   where a step's time goes (not in the default set): builds the developer profile
+#             (-DVT_SIM_PROFILE, sim/vt_prof.h) in PROF_DIR, runs the H = 12 and H = 28 tubes and
+#             width 64 on one thread, and prints each phase's time per unit of its work (ns a
+#             touch, a list entry, a disk, a disk and a build) and its share of the run: the
+#             table of docs/architecture.md, "Where the time goes"
+# Usage: scripts/bench.sh [engine|threads|analysis|render|figures|profile ...]
+#   (default: engine analysis render figures)
 # Environment: BUILD_DIR (build), REPEATS (3), BASE (another vtube binary, e.g. a build of an
 #   older commit: the engine part then runs both, alternating, and prints the speed ratio),
-#   CASES (engine cases to run, default "H12 H28 W1 W16 W64 W64T2").
+#   CASES (engine cases to run, default "H12 H28 W1 W16 W64 W64T2"; profile: "H12 H28 W64"),
+#   PROF_DIR (build-prof: the profile build, configured and built when needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
@@ -136,6 +143,28 @@ bench_threads() {
   echo "   load average $(cut -d' ' -f1-3 /proc/loadavg) after"
 }
 
+# The developer profile of each case: its vt_prof table (stderr at exit) read into per-unit
+# times by scripts/prof_units.py.
+bench_profile() {
+  local dir=${PROF_DIR:-build-prof} cases name args
+  read -r -a cases <<< "${CASES:-H12 H28 W64}"
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_FLAGS=-DVT_SIM_PROFILE >/dev/null
+  fi
+  cmake --build "$dir" -j"$(nproc)" --target vtube >/dev/null
+  echo "== profile: one run each on the profile build ($dir), load average $(cut -d' ' -f1-3 /proc/loadavg) before"
+  local tables=()
+  for name in "${cases[@]}"; do
+    [ -n "${case_args[$name]:-}" ] || { echo "bench.sh: unknown case $name" >&2; exit 2; }
+    read -r -a args <<< "${case_args[$name]}"
+    rm -rf "$tmp/prof"
+    VT_SIM_PROFILE=1 "$dir/cli/vtube" run -o "$tmp/prof" -q "${args[@]}" 2> "$tmp/prof.$name"
+    tables+=("$name=$tmp/prof.$name")
+  done
+  /usr/bin/python3 scripts/prof_units.py "${tables[@]}"
+  echo "   load average $(cut -d' ' -f1-3 /proc/loadavg) after"
+}
+
 for part in "${parts[@]}"; do
   case $part in
     engine) bench_engine ;;
@@ -143,6 +172,7 @@ for part in "${parts[@]}"; do
     analysis) echo "== analysis"; scripts/bench-analysis.sh ;;
     render) if [ -x scripts/bench-render.sh ]; then echo "== render"; scripts/bench-render.sh; fi ;;
     figures) if [ -x scripts/bench-figures.sh ]; then echo "== figures"; scripts/bench-figures.sh; fi ;;
-    *) echo "bench.sh: unknown part '$part' (engine, threads, analysis, render, figures)" >&2; exit 2 ;;
+    profile) bench_profile ;;
+    *) echo "bench.sh: unknown part '$part' (engine, threads, analysis, render, figures, profile)" >&2; exit 2 ;;
   esac
 done

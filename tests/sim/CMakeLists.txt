@@ -23,6 +23,11 @@ set_tests_properties(sim_test_team PROPERTIES LABELS "unit")
 add_executable(bench_pingpong bench_pingpong.c)
 target_link_libraries(bench_pingpong PRIVATE Threads::Threads)
 
+# scripts/prof_units.py (scripts/bench.sh profile) on hand-made profile tables.
+add_test(NAME sim_prof_units COMMAND ${VT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_prof_units.py
+                                     ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_prof_units PROPERTIES LABELS "unit")
+
 add_test(NAME sim_validate COMMAND vtube validate)
 set_tests_properties(sim_validate PROPERTIES LABELS "physics")
 
