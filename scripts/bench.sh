@@ -158,7 +158,11 @@ bench_profile() {
     [ -n "${case_args[$name]:-}" ] || { echo "bench.sh: unknown case $name" >&2; exit 2; }
     read -r -a args <<< "${case_args[$name]}"
     rm -rf "$tmp/prof"
-    VT_SIM_PROFILE=1 "$dir/cli/vtube" run -o "$tmp/prof" -q "${args[@]}" 2> "$tmp/prof.$name"
+    if ! VT_SIM_PROFILE=1 "$dir/cli/vtube" run -o "$tmp/prof" -q "${args[@]}" 2> "$tmp/prof.$name"; then
+      cat "$tmp/prof.$name" >&2
+      echo "bench.sh: the profile run of $name failed" >&2
+      exit 1
+    fi
     tables+=("$name=$tmp/prof.$name")
   done
   /usr/bin/python3 scripts/prof_units.py "${tables[@]}"
