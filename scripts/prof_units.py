@@ -12,6 +12,7 @@ profile runs it.
 import re
 import sys
 
+# The phases this reader needs, by the names of vt_prof's header line.
 PHASES = ["drift", "b-grid", "b-cand", "b-starts", "b-rows", "select", "ongoing", "edges",
           "totals", "outside"]
 
@@ -21,17 +22,22 @@ def read_table(path):
     with open(path, encoding="utf-8", errors="replace") as f:
         text = f.read()
     head = re.search(r"vt_prof: (\d+) steps .*?, (\d+) list builds", text)
-    rows = re.findall(r"vt_prof: ms (\d+)\s+((?:\s*[\d.]+/[\d.]+){%d})\s+[\d.]+/[\d.]+\s+\(work/wait\)"
-                      % len(PHASES), text)
+    names = re.search(r"vt_prof: ms thread\s+(.*)\n", text)
+    rows = re.findall(r"vt_prof: ms \d+\s+(.*?)\s+\(work/wait\)", text)
     units = re.findall(r"per step: ([\d.]+) disks, ([\d.]+) entries, ([\d.]+) touches", text)
-    if not head or not rows or len(units) != len(rows):
+    if not head or not names or not rows or len(units) != len(rows):
         raise ValueError("%s: no vt_prof table (a -DVT_SIM_PROFILE build run with "
                          "VT_SIM_PROFILE=1 prints it on stderr)" % path)
+    columns = names.group(1).split()
+    missing = [p for p in PHASES if p not in columns]
+    if missing or any(len(r.split()) != len(columns) for r in rows):
+        raise ValueError("%s: a vt_prof table of other columns than %s" % (path, " ".join(PHASES)))
     steps, builds = int(head.group(1)), int(head.group(2))
     work = dict.fromkeys(PHASES, 0.0)
-    for _, cells in rows:
-        for name, cell in zip(PHASES, cells.split()):
-            work[name] += float(cell.split("/")[0])
+    for cells in rows:
+        for name, cell in zip(columns, cells.split()):
+            if name in work:
+                work[name] += float(cell.split("/")[0])
     disks, entries, touches = (sum(float(u[k]) for u in units) for k in range(3))
     if steps <= 0 or disks <= 0:
         raise ValueError("%s: a profile of no steps" % path)
@@ -44,6 +50,8 @@ def per_unit(table):
     ns = 1e6  # ms to ns
     build = w["b-grid"] + w["b-cand"] + w["b-starts"] + w["b-rows"]
     total = sum(w.values())
+    if not total > 0:
+        raise ValueError("a profile of no time")
 
     def each(ms, units):
         return "%.2f" % (ms * ns / units) if units > 0 else "-"
@@ -67,6 +75,9 @@ def per_unit(table):
 
 
 def main(argv):
+    if len(argv) == 2 and argv[1] in ("-h", "--help"):
+        sys.stdout.write(__doc__)
+        return 0
     if len(argv) < 2 or any("=" not in a for a in argv[1:]):
         sys.stderr.write("usage: prof_units.py NAME=FILE [NAME=FILE ...]\n")
         return 2
@@ -76,7 +87,7 @@ def main(argv):
         try:
             cols.append(per_unit(read_table(path)))
         except (OSError, ValueError) as exc:
-            sys.stderr.write("prof_units: %s\n" % exc)
+            sys.stderr.write("prof_units: %s: %s\n" % (name, exc))
             return 1
         names.append(name)
     for title, part in (("per unit, ns", 0), ("share of the run's work, %", 1)):

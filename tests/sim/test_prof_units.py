@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """scripts/prof_units.py on hand-made vt_prof tables (the format of sim/vt_prof.c's prof_print):
-per-unit times and shares worked out by hand, two threads' work summed, and bad input refused.
+per-unit times and shares worked out by hand, two threads' work summed, columns found by their
+names, and bad input refused.
 
 Usage: test_prof_units.py REPO
 """
@@ -23,10 +24,11 @@ def check(ok, what):
         print("FAIL: " + what)
 
 
-def table(steps, builds, threads):
-    """vt_prof's text: threads is a list of (work ms per phase, (disks, entries, touches))."""
+def table(steps, builds, threads, names=NAMES):
+    """vt_prof's text: threads is a list of (work ms per phase, (disks, entries, touches)), the
+    phases in the order of names."""
     out = ["vt_prof: %d steps (0 of a team in turn on one thread), %d list builds" % (steps, builds),
-           "vt_prof: ms %-8s" % "thread" + "".join(" %11s" % n for n in NAMES) + " %11s" % "total"]
+           "vt_prof: ms %-8s" % "thread" + "".join(" %11s" % n for n in names) + " %11s" % "total"]
     for t, (ms, units) in enumerate(threads):
         out.append("vt_prof: ms %-8d" % t + "".join(" %5.0f/%-5.0f" % (v, 0) for v in ms) +
                    " %6.0f/%-6.0f (work/wait)" % (sum(ms), 0))
@@ -65,8 +67,14 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(two, "w") as f:
         f.write(table(1000, 100, [([12, 6, 12, 5, 9, 24, 30, 6, 36, 12], (6, 12, 3)),
                                   ([8, 4, 8, 0, 6, 16, 20, 4, 24, 8], (4, 8, 2))]))
-    rc, out, err = run("A=" + one, "B=" + two)
-    check(rc == 0, "two good tables: exit 0 (got %d, %s)" % (rc, err.strip()))
+    # The one-thread table with its first two columns swapped: read by the header's names.
+    swapped = os.path.join(tmp, "swapped")
+    order = [1, 0] + list(range(2, len(NAMES)))
+    with open(swapped, "w") as f:
+        f.write(table(1000, 100, [([[20, 10, 20, 5, 15, 40, 50, 10, 60, 20][k] for k in order],
+                                   (10, 20, 5))], [NAMES[k] for k in order]))
+    rc, out, err = run("A=" + one, "B=" + two, "C=" + swapped)
+    check(rc == 0, "three good tables: exit 0 (got %d, %s)" % (rc, err.strip()))
     r = rows_of(out)
     want = {
         "touches a disk a step (entries)": ["0.50", "(2.0)"],
@@ -82,16 +90,28 @@ with tempfile.TemporaryDirectory() as tmp:
         "totals, plates, kick": ["24.0"], "outside the step's phases": ["8.0"],
     }
     for label, cells in want.items():
-        check(r.get(label) == cells + cells, "%s: %s, want %s in both columns"
+        check(r.get(label) == cells * 3, "%s: %s, want %s in every column"
               % (label, r.get(label), cells))
-    check(r.get("per unit, ns") == ["A", "B"], "the columns are named A and B")
+    check(r.get("per unit, ns") == ["A", "B", "C"], "the columns are named A, B and C")
     # Refused: no table, a missing file, no argument, an argument without NAME=.
     empty = os.path.join(tmp, "empty")
     open(empty, "w").close()
     rc, out, err = run("X=" + empty)
     check(rc == 1 and "no vt_prof table" in err, "a file without a table: exit 1 and why")
+    noedges = os.path.join(tmp, "noedges")
+    with open(noedges, "w") as f:
+        f.write(table(1000, 100, [([1] * 9, (10, 20, 5))], [n for n in NAMES if n != "edges"]))
+    rc, out, err = run("X=" + noedges)
+    check(rc == 1 and "other columns" in err, "a table without the edges column: exit 1 and why")
     rc, out, err = run("X=" + os.path.join(tmp, "missing"))
     check(rc == 1 and "prof_units:" in err, "a missing file: exit 1 and why")
+    idle = os.path.join(tmp, "idle")
+    with open(idle, "w") as f:
+        f.write(table(1000, 100, [([0] * 10, (10, 20, 5))]))
+    rc, out, err = run("X=" + idle)
+    check(rc == 1 and "no time" in err, "a table of no time: exit 1 and why")
+    rc, out, err = run("--help")
+    check(rc == 0 and "Usage" in out, "--help: the usage, exit 0")
     check(run()[0] == 2, "no argument: exit 2")
     check(run(one)[0] == 2, "an argument without NAME=: exit 2")
 
