@@ -423,29 +423,37 @@ static void list_inherit(const vt_sim *s, vt_sim_list *L, const vt_sim_list *O, 
     const double w = s->width;
     const double *restrict x = s->x, *restrict a = s->a, *restrict m = s->m;
     const int *restrict li = L->i, *restrict lj = L->j, *restrict oi = O->i, *restrict oj = O->j;
+    /* Restrict locals: through L and O every store would reload the arrays' pointers. */
+    double *restrict sum2 = L->sum2, *restrict me = L->me, *restrict shift = L->shift;
+    unsigned char *restrict active = L->active;
+    vt_sim_hist *restrict hist = L->hist;
+    const double *restrict osum2 = O->sum2, *restrict ome = O->me, *restrict oshift = O->shift;
+    const unsigned char *restrict oactive = O->active;
+    const vt_sim_hist *restrict ohist = O->hist;
     int b = have_old ? O->start[r0] : 0;
     const int b1 = have_old ? O->start[r1] : 0;
-    for (int e = L->start[r0]; e < L->start[r1]; e++) {
+    const int e1 = L->start[r1];
+    for (int e = L->start[r0]; e < e1; e++) {
         const int i = li[e], j = lj[e];
         const long long key = pair_key(i, j);
         while (b < b1 && pair_key(oi[b], oj[b]) < key)
             b++;
-        if (b < b1 && pair_key(oi[b], oj[b]) == key) {
+        if (__builtin_expect(b < b1 && pair_key(oi[b], oj[b]) == key, 1)) {
             /* Listed before: the sums and m_e are the same functions of (i, j), and the image
              * is the same, since the pair stayed within reach < width / 2 of it (its separation
              * moved by less than a skin since the last build). No division. */
-            L->sum2[e] = O->sum2[b];
-            L->me[e] = O->me[b];
-            L->shift[e] = O->shift[b];
-            L->active[e] = O->active[b];
-            L->hist[e] = O->hist[b];
+            sum2[e] = osum2[b];
+            me[e] = ome[b];
+            shift[e] = oshift[b];
+            active[e] = oactive[b];
+            hist[e] = ohist[b];
         } else {
             const double sum = a[i] + a[j];
-            L->sum2[e] = sum * sum;
-            L->me[e] = m[i] * m[j] / (m[i] + m[j]);
-            L->shift[e] = w * nearest_int((x[i] - x[j]) / w);
-            L->active[e] = 0;
-            L->hist[e] = (vt_sim_hist){0};
+            sum2[e] = sum * sum;
+            me[e] = m[i] * m[j] / (m[i] + m[j]);
+            shift[e] = w * nearest_int((x[i] - x[j]) / w);
+            active[e] = 0;
+            hist[e] = (vt_sim_hist){0};
         }
     }
 }
