@@ -413,10 +413,22 @@ static inline long long pair_key(int i, int j)
     return (long long)i << 32 | (unsigned)j;
 }
 
+/* Whether entries e .. e+3 of L are entries b .. b+3 of O: the same four pairs in a row. */
+static inline int same_four(const int *restrict li, const int *restrict lj, const int *restrict oi,
+                            const int *restrict oj, int e, int b)
+{
+    int same = 1;
+    for (int k = 0; k < 4; k++)
+        same &= (li[e + k] == oi[b + k]) & (lj[e + k] == oj[b + k]);
+    return same;
+}
+
 /* The per-entry values of rows r0 .. r1 − 1 of list L (whose i and j are set): sums of radii
  * and, for a pair that the old list O held (when have_old), its effective mass, image shift,
  * state and history; new pairs start inactive. One merge of the two lists' entries in their
- * order, over the rows together (a loop per row mispredicts its end, rows being short). */
+ * order, over the rows together (a loop per row mispredicts its end, rows being short); most
+ * pairs stay listed from one build to the next, so four entries that continue the old list
+ * are copied at once. */
 static void list_inherit(const vt_sim *s, vt_sim_list *L, const vt_sim_list *O, int have_old,
                          int r0, int r1)
 {
@@ -430,23 +442,36 @@ static void list_inherit(const vt_sim *s, vt_sim_list *L, const vt_sim_list *O, 
     const double *restrict osum2 = O->sum2, *restrict ome = O->me, *restrict oshift = O->shift;
     const unsigned char *restrict oactive = O->active;
     const vt_sim_hist *restrict ohist = O->hist;
-    int b = have_old ? O->start[r0] : 0;
+    int b = have_old ? O->start[r0] : 0; /* the old entries before b are passed */
     const int b1 = have_old ? O->start[r1] : 0;
     const int e1 = L->start[r1];
-    for (int e = L->start[r0]; e < e1; e++) {
+    int e = L->start[r0];
+    while (e < e1) {
+        if (e + 4 <= e1 && b + 4 <= b1 && same_four(li, lj, oi, oj, e, b)) {
+            /* Listed before: the sums and m_e are the same functions of (i, j), and the image
+             * is the same, since the pair stayed within reach < width / 2 of it (its
+             * separation moved by less than a skin since the last build). No division. */
+            memcpy(sum2 + e, osum2 + b, 4 * sizeof *sum2);
+            memcpy(me + e, ome + b, 4 * sizeof *me);
+            memcpy(shift + e, oshift + b, 4 * sizeof *shift);
+            memcpy(active + e, oactive + b, 4 * sizeof *active);
+            memcpy(hist + e, ohist + b, 4 * sizeof *hist);
+            e += 4;
+            b += 4;
+            continue;
+        }
+        /* One entry: the old entries before it passed, then it is the next old one or new. */
         const int i = li[e], j = lj[e];
         const long long key = pair_key(i, j);
         while (b < b1 && pair_key(oi[b], oj[b]) < key)
             b++;
-        if (__builtin_expect(b < b1 && pair_key(oi[b], oj[b]) == key, 1)) {
-            /* Listed before: the sums and m_e are the same functions of (i, j), and the image
-             * is the same, since the pair stayed within reach < width / 2 of it (its separation
-             * moved by less than a skin since the last build). No division. */
+        if (b < b1 && pair_key(oi[b], oj[b]) == key) {
             sum2[e] = osum2[b];
             me[e] = ome[b];
             shift[e] = oshift[b];
             active[e] = oactive[b];
             hist[e] = ohist[b];
+            b++;
         } else {
             const double sum = a[i] + a[j];
             sum2[e] = sum * sum;
@@ -455,6 +480,7 @@ static void list_inherit(const vt_sim *s, vt_sim_list *L, const vt_sim_list *O, 
             active[e] = 0;
             hist[e] = (vt_sim_hist){0};
         }
+        e++;
     }
 }
 
