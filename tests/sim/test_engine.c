@@ -258,6 +258,36 @@ static void list_against_all_pairs(double width, double skin_over_amax)
     vt_sim_free(s);
 }
 
+/* The skin changes no result: a pair beyond contact adds nothing, and a row's touching pairs
+ * keep their order (by j) whatever else is listed. So two copies of a driven pile with skins
+ * of 0.6 (the default) and 1.5 a_max, whose lists are built at different steps and hold
+ * different pairs, must stay bit for bit the same; this checks that every build hands each
+ * listed pair its state and history (the merge with the old list), not just the list's pairs. */
+static void skin_changes_no_result(double width)
+{
+    vt_sim *a = create_box(12, width), *b = create_box(12, width);
+    vt_err err = {0};
+    b->skin = 1.5 * b->a_max;
+    vt_sim_set_drive(a, 1);
+    vt_sim_set_drive(b, 1);
+    const int steps = 6000;
+    for (int k = 0; k < steps; k++) {
+        REQUIRE(vt_sim_step(a, &err) == VT_OK, "step %d: %s", k, err.msg);
+        REQUIRE(vt_sim_step(b, &err) == VT_OK, "step %d: %s", k, err.msg);
+    }
+    const size_t bytes = (size_t)a->n * sizeof(double);
+    const int same = !memcmp(a->x, b->x, bytes) && !memcmp(a->y, b->y, bytes) &&
+                     !memcmp(a->vx, b->vx, bytes) && !memcmp(a->vy, b->vy, bytes) &&
+                     !memcmp(a->omega, b->omega, bytes);
+    printf("  width %g, %d steps: %ld list builds at skin 0.6 a_max, %ld at 1.5; states %s\n",
+           width, steps, a->rebuilds, b->rebuilds, same ? "identical" : "differ");
+    CHECK(a->rebuilds > b->rebuilds + 20, "the skins gave %ld and %ld builds: not different "
+          "schedules", a->rebuilds, b->rebuilds);
+    CHECK(same, "width %g: the skin changed the state", width);
+    vt_sim_free(a);
+    vt_sim_free(b);
+}
+
 /* The initial column of a box of width w: no two disks overlap (all pairs, nearest periodic
  * image), every disk lies above the resting plate and inside [0, w); a box of width 8 or more is
  * filled in strips of 4 to 8, each with its share of consecutive indices (so that the threads'
@@ -333,6 +363,8 @@ int main(void)
     list_against_all_pairs(4.0, 4.0);
     list_against_all_pairs(7.0, 2.0);
     determinism();
+    skin_changes_no_result(1.0);
+    skin_changes_no_result(16.0);
     /* An all-pairs search would examine N/2 pairs per disk: 150 at width 20, 30 at width 4. */
     double c4 = candidates_per_disk(4.0), c20 = candidates_per_disk(20.0);
     CHECK(c20 < 1.5 * c4 && c20 < 20, "neighbour search is not O(N): %g vs %g", c20, c4);
